@@ -1,0 +1,1 @@
+# The cloth and secondary-motion stage arrives with its own issue.

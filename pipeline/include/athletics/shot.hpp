@@ -1,0 +1,125 @@
+// The shot: what an animator writes in shots/NAME.yaml, parsed and validated.
+// Schema documented in shots/README.md. World frame: Z up, ground plane z = 0, SI units,
+// angles in the YAML are degrees (animator-facing) and radians here (code-facing).
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace athletics {
+
+using Vec3 = std::array<double, 3>;
+
+// A rigid prop placed in the environment (track, springboard, horse, ...).
+struct Prop {
+  std::string name;
+  std::string asset;            // path relative to the project root, inside assets/
+  Vec3 position{0, 0, 0};       // metres, world frame
+  double headingRad = 0;        // rotation about world Z
+  Vec3 scale{1, 1, 1};
+};
+
+struct Environment {
+  // Compliant ground (Hunt–Crossley, see sim/README.md).
+  double groundStiffness = 1e6;      // N/m^(3/2)  plain-strain modulus-like stiffness
+  double groundDissipation = 1.0;    // s/m        Hunt–Crossley dissipation
+  double staticFriction = 0.9;       // unitless
+  double dynamicFriction = 0.8;      // unitless
+  double viscousFriction = 0.0;      // s/m
+  std::vector<Prop> props;
+};
+
+// One key of an actor's choreography. At `time` the behaviour's parameters move to the
+// values given, over `ramp` seconds (smoothly, never stepped). Which parameters exist depends
+// on the behaviour (stand: pose; run: speed, heading, ...).
+struct ChoreographyKey {
+  double time = 0;                               // s from the start of the shot
+  double ramp = 0.5;                             // s
+  std::map<std::string, double> numbers;         // e.g. speed (m/s), heading (rad)
+  std::map<std::string, std::string> names;      // e.g. pose: "bow"
+};
+
+struct Actor {
+  std::string name;
+  std::string model;             // "man" or "woman": assets/models/MODEL/model.yaml
+  std::string behaviour;         // "stand" (more behaviours come with their issues)
+  Vec3 startPosition{0, 0, 0};   // metres; the pelvis's ground projection at t = 0 (z ignored)
+  double startHeadingRad = 0;    // facing direction about world Z, 0 = +X
+  bool allowFall = false;        // if false a fall stops the sim stage with an error
+  std::vector<ChoreographyKey> choreography;  // sorted by time
+};
+
+// A scripted push: the only external force besides gravity and contact.
+struct Disturbance {
+  std::string actor;
+  std::string body;              // segment name in the actor's model
+  double start = 0;              // s
+  double duration = 0;           // s
+  Vec3 force{0, 0, 0};           // N, world frame, applied at the body's centre of mass
+};
+
+struct Camera {
+  std::string type = "look_at";  // look_at | tracking | dolly
+  Vec3 position{5, -5, 1.5};     // metres (look_at)
+  Vec3 target{0, 0, 1};          // metres (look_at)
+  std::string actor;             // tracking: whose centre of mass to follow
+  Vec3 offset{4, -4, 0.5};       // tracking: camera position relative to the target
+  double smoothing = 0.5;        // tracking: s, time constant of the follow filter
+  std::vector<Vec3> path;        // dolly: control points
+  double fovDeg = 40;            // vertical field of view
+  double aperture = 0;           // m, 0 = pinhole
+  double focusDistance = 0;      // m, 0 = at the target
+};
+
+struct Light {
+  std::string type = "sun";      // sun | sky | area | point
+  Vec3 direction{-0.5, 0.3, -1}; // sun: direction light travels
+  Vec3 position{0, 0, 3};        // point, area
+  Vec3 color{1, 1, 1};
+  double intensity = 1;          // sun: W/m^2 scale; point: W; sky: radiance scale
+  double angleDeg = 0.5;         // sun: angular diameter
+  double size = 1;               // area: edge length, m
+};
+
+struct RenderSettings {
+  int width = 1280, height = 720;
+  int samplesPerPixel = 16;
+  int maxBounces = 1;
+  double shutter = 0.5;          // fraction of a frame the shutter is open
+};
+
+struct SimSettings {
+  double sampleRate = 240;       // Hz, cache sampling, independent of fps
+  double accuracy = 1e-3;        // integrator accuracy
+};
+
+struct Shot {
+  std::string file;              // path of the YAML it was read from
+  std::string name;
+  int firstFrame = 1, lastFrame = 1;
+  double fps = 24;
+  Environment environment;
+  std::vector<Actor> actors;
+  std::vector<Disturbance> disturbances;
+  SimSettings sim;
+  Camera camera;
+  std::vector<Light> lights;
+  RenderSettings render;
+
+  // Simulated duration: from t = 0 to the end of the last frame.
+  double duration() const { return (lastFrame - firstFrame + 1) / fps; }
+};
+
+// Reads and validates a shot. Throws InputError (errors.hpp) with FILE:LINE:COL for any
+// problem; never returns a half-valid Shot. `projectRoot` bounds asset paths.
+Shot loadShot(const std::string& path, const std::string& projectRoot);
+
+// Canonical text of exactly the fields the simulation stage reads (name, frames, fps,
+// environment, actors, disturbances, sim settings): the input of the sim stage's hash.
+// Comments, key order and the camera/lights/render blocks do not change it.
+std::string simInputsCanonical(const Shot& shot);
+
+}  // namespace athletics

@@ -1,0 +1,1 @@
+# The render stage arrives with its own issue.

@@ -1,0 +1,30 @@
+# One GoogleTest file per source file it tests, in folders mirroring the sources.
+# A test whose name contains "long" (file *_long_test.cpp) carries the ctest label `long`
+# and is left out of the default suite (ctest -LE long); run it with ctest -L long.
+include(GoogleTest)
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(test_source ${TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE athletics_sim athletics_pipeline GTest::gtest_main)
+  target_include_directories(${test_name} PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src ${CMAKE_SOURCE_DIR}/sim/src
+                             ${HDF5_INCLUDE_DIRS})
+  target_include_directories(${test_name} SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+  target_link_libraries(${test_name} PRIVATE ${Simbody_LIBRARIES} ${HDF5_C_LIBRARIES})
+  target_compile_definitions(${test_name} PRIVATE ATHLETICS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(test_name MATCHES "_long_test$")
+    gtest_discover_tests(${test_name} PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
+# Benchmarks are programs, not tests: build/bin/bench_*. See BENCHMARKS.md.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+foreach(bench_source ${BENCH_SOURCES})
+  get_filename_component(bench_name ${bench_source} NAME_WE)
+  add_executable(${bench_name} ${bench_source})
+  target_link_libraries(${bench_name} PRIVATE athletics_sim athletics_pipeline ${Simbody_LIBRARIES})
+  target_include_directories(${bench_name} PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
+  target_include_directories(${bench_name} SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+endforeach()
