@@ -92,4 +92,20 @@ bool readSimCacheHeader(const std::string& path, SimCacheHeader& header);
 // True if every dataset reads back and passes its checksum.
 bool verifySimCache(const std::string& path);
 
+// One numeric channel of a recording, in file order: what `athletics inspect --channels` lists
+// and what --csv / --plot read. Points into the recording, which must outlive it.
+struct SimChannel {
+  std::string path;                     // dataset path without leading slash, "actors/anna/com"
+  std::string units;                    // the dataset's `units` attribute
+  std::vector<std::string> components;  // column names: x,y,z / w,x,y,z / dof names; {""} if scalar
+  bool scalar = false;                  // an [n] dataset (time, state) rather than [n, K]
+  const std::vector<double>* doubles = nullptr;  // [n, components.size()], or
+  const std::vector<int32_t>* ints = nullptr;    // [n] (the controller state)
+  double at(size_t sample, size_t component) const {
+    const size_t index = sample * components.size() + component;
+    return doubles ? (*doubles)[index] : double((*ints)[index]);
+  }
+};
+std::vector<SimChannel> listSimChannels(const SimRecording& recording);
+
 }  // namespace athletics
