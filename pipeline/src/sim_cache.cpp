@@ -7,10 +7,8 @@
 #include "athletics/sim_cache.hpp"
 
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -20,6 +18,7 @@
 #include <utility>
 
 #include "athletics/errors.hpp"
+#include "plot_png.hpp"  // writeFileAtomically
 
 namespace athletics {
 namespace {
@@ -602,16 +601,7 @@ std::vector<SimChannel> listSimChannels(const SimRecording& recording) {
 
 void writeSimCache(const std::string& path, const SimRecording& recording) {
   silenceHdf5();
-  const std::filesystem::path target(path);
-  const std::string temporary = path + ".tmp" + std::to_string(getpid());
-  try {
-    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-    writeFile(temporary, recording);
-    std::filesystem::rename(temporary, target);
-  } catch (const std::exception& error) {
-    std::remove(temporary.c_str());
-    throw RunError("writing sim cache " + path + ": " + error.what());
-  }
+  writeFileAtomically(path, [&](const std::string& temporary) { writeFile(temporary, recording); });
 }
 
 SimRecording readSimCache(const std::string& path) {

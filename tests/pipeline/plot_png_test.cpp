@@ -1,0 +1,129 @@
+#include "plot_png.hpp"
+
+#include <gtest/gtest.h>
+#include <png.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "athletics/errors.hpp"
+
+namespace athletics {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string tempDir() {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("plot_png_test_" + std::to_string(getpid()) + "_" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+LinePlot circlePlot(bool antiAlias) {
+  LinePlot plot;
+  plot.width = 400;
+  plot.height = 300;
+  plot.title = "hip vs knee";
+  plot.xLabel = "knee angle (deg)";
+  plot.yLabel = "hip pitch (deg)";
+  plot.antiAlias = antiAlias;
+  PlotSeries circle;
+  for (int i = 0; i <= 100; ++i) {
+    circle.x.push_back(40 * std::cos(i * 0.0628318));
+    circle.y.push_back(-20 + 30 * std::sin(i * 0.0628318));
+  }
+  plot.series.push_back(circle);
+  return plot;
+}
+
+size_t countPixels(const RgbImage& image, Rgb color) {
+  size_t count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb p = image.at(x, y);
+      count += p.r == color.r && p.g == color.g && p.b == color.b;
+    }
+  return count;
+}
+
+size_t countGreys(const RgbImage& image) {
+  size_t count = 0;
+  for (uint8_t v : image.pixels) count += v != 0 && v != 255;
+  return count;
+}
+
+TEST(NiceTicks, UsesOneTwoFiveSteps) {
+  EXPECT_EQ(niceTicks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  EXPECT_EQ(niceTicks(-0.3, 0.3, 3), (std::vector<double>{-0.2, 0, 0.2}));
+  const std::vector<double> ticks = niceTicks(1.5, 98, 4);
+  ASSERT_GE(ticks.size(), 3u);
+  EXPECT_DOUBLE_EQ(ticks[1] - ticks[0], 20);
+  EXPECT_EQ(niceTicks(3, 3, 5), (std::vector<double>{3}));
+}
+
+TEST(PlotPng, DrawsTheLineInsideTheAxes) {
+  const LinePlot plot = circlePlot(false);
+  const RgbImage image = renderLinePlot(plot);
+  ASSERT_EQ(image.width, 400);
+  ASSERT_EQ(image.height, 300);
+  // Without anti-aliasing every line pixel has exactly the series colour.
+  EXPECT_GT(countPixels(image, plot.series[0].color), 300u);
+  EXPECT_GT(countPixels(image, {0, 0, 0}), 500u);  // axes, ticks and labels
+  EXPECT_EQ(image.at(2, 2).r, 255);                // the corner stays white
+}
+
+TEST(PlotPng, AntiAliasingBlendsEdges) {
+  const RgbImage sharp = renderLinePlot(circlePlot(false));
+  const RgbImage smooth = renderLinePlot(circlePlot(true));
+  EXPECT_GT(countGreys(smooth), countGreys(sharp));
+}
+
+TEST(PlotPng, WritesADeterministicPng) {
+  const std::string dir = tempDir();
+  writeLinePlotPng(dir + "/a/plot.png", circlePlot(true));
+  writeLinePlotPng(dir + "/b.png", circlePlot(true));
+  const std::string bytes = readBytes(dir + "/a/plot.png");
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(bytes, readBytes(dir + "/b.png"));
+
+  png_image decoded{};
+  decoded.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_file(&decoded, (dir + "/b.png").c_str()));
+  EXPECT_EQ(decoded.width, 400u);
+  EXPECT_EQ(decoded.height, 300u);
+  decoded.format = PNG_FORMAT_RGB;
+  std::vector<uint8_t> pixels(PNG_IMAGE_SIZE(decoded));
+  ASSERT_TRUE(png_image_finish_read(&decoded, nullptr, pixels.data(), 0, nullptr));
+  EXPECT_EQ(pixels, renderLinePlot(circlePlot(true)).pixels);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);  // no temporaries
+}
+
+TEST(PlotPng, EmptyAndConstantSeriesStillRender) {
+  LinePlot plot;
+  plot.series.push_back({{}, {}, {}});
+  plot.series.push_back({{0, 1, 2}, {5, 5, 5}, {200, 0, 0}});
+  plot.series.push_back({{0, NAN, 2}, {1, 2, NAN}, {0, 200, 0}});
+  const RgbImage image = renderLinePlot(plot);
+  EXPECT_GT(countPixels(image, {200, 0, 0}), 100u);
+}
+
+TEST(PlotPng, UnwritableTargetIsARunError) {
+  const std::string dir = tempDir();
+  std::ofstream(dir + "/file") << "x";
+  EXPECT_THROW(writeLinePlotPng(dir + "/file/plot.png", circlePlot(true)), RunError);
+}
+
+}  // namespace
+}  // namespace athletics
