@@ -1,0 +1,453 @@
+#include "athletics/shot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "athletics/errors.hpp"
+
+namespace athletics {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A minimal valid shot; tests replace one line to make one mistake.
+const char* kMinimal =
+    "shot: test\n"                           // 1
+    "frames: [1, 48]\n"                      // 2
+    "fps: 24\n"                              // 3
+    "actors:\n"                              // 4
+    "  - name: ann\n"                        // 5
+    "    model: woman\n"                     // 6
+    "    behaviour: stand\n"                 // 7
+    "    choreography:\n"                    // 8
+    "      - {time: 0, pose: neutral}\n"     // 9
+    "      - {time: 1, pose: bow}\n";        // 10
+
+// A throw-away project root: a fake woman model, the real stand poses, one prop asset.
+class ShotTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::temp_directory_path() / (std::string("athletics_shot_test_") + info->test_suite_name() + "_" +
+                                         info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    write("assets/models/woman/model.yaml", "segments:\n  - name: pelvis\n  - name: torso\n  - name: head\n");
+    write("assets/models/man/model.yaml", "segments:\n  - name: pelvis\n  - name: torso\n");
+    fs::create_directories(root_ / "assets/behaviours");
+    fs::copy_file(fs::path(ATHLETICS_SOURCE_DIR) / "assets/behaviours/stand.yaml",
+                  root_ / "assets/behaviours/stand.yaml");
+    write("assets/props/box.obj", "v 0 0 0\n");
+    write("secret.txt", "not an asset\n");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  std::string write(const std::string& relative, const std::string& bytes) {
+    const fs::path path = root_ / relative;
+    fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path.string();
+  }
+  Shot load(const std::string& yaml) { return loadShot(write("shot.yaml", yaml), root_.string()); }
+
+  // Loads `yaml`, expects an InputError at LINE:COL for `keyPath` whose message contains `text`.
+  void expectError(const std::string& yaml, int line, int column, const std::string& keyPath,
+                   const std::string& text) {
+    try {
+      load(yaml);
+      ADD_FAILURE() << "no error; expected " << keyPath << ": " << text;
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.where().file, (root_ / "shot.yaml").string());
+      EXPECT_EQ(error.where().line, line) << error.what();
+      EXPECT_EQ(error.where().column, column) << error.what();
+      EXPECT_EQ(error.keyPath(), keyPath) << error.what();
+      EXPECT_NE(std::string(error.what()).find(text), std::string::npos)
+          << "message: " << error.what() << "\nexpected to contain: " << text;
+    }
+  }
+  static std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  }
+
+  fs::path root_;
+};
+
+TEST_F(ShotTest, MinimalShotGetsDefaults) {
+  const Shot shot = load(kMinimal);
+  EXPECT_EQ(shot.name, "test");
+  EXPECT_EQ(shot.firstFrame, 1);
+  EXPECT_EQ(shot.lastFrame, 48);
+  EXPECT_DOUBLE_EQ(shot.duration(), 2.0);
+  ASSERT_EQ(shot.actors.size(), 1u);
+  const Actor& ann = shot.actors[0];
+  EXPECT_EQ(ann.model, "woman");
+  EXPECT_FALSE(ann.allowFall);
+  ASSERT_EQ(ann.choreography.size(), 2u);
+  EXPECT_EQ(ann.choreography[1].names.at("pose"), "bow");
+  EXPECT_DOUBLE_EQ(ann.choreography[1].ramp, 0.5);
+  EXPECT_DOUBLE_EQ(shot.sim.sampleRate, 240);
+  EXPECT_EQ(shot.camera.type, "look_at");
+  EXPECT_DOUBLE_EQ(shot.environment.groundStiffness, Environment().groundStiffness);
+}
+
+TEST_F(ShotTest, EveryFieldIsReadAndDegreesBecomeRadians) {
+  const Shot shot = load(std::string(kMinimal) +
+                         "    start: {position: [1, 2], heading: 90}\n"
+                         "    allow_fall: true\n"
+                         "environment:\n"
+                         "  ground: {stiffness: 2e6, dissipation: 2, static_friction: 1.0, dynamic_friction: 0.7,"
+                         " viscous_friction: 0.1}\n"
+                         "  props:\n"
+                         "    - {name: box, asset: assets/props/box.obj, position: [3, 0, 0], heading: 45, scale: 2}\n"
+                         "disturbances:\n"
+                         "  - {actor: ann, body: torso, start: 0.5, duration: 0.2, force: [60, 0, 0]}\n"
+                         "sim: {sample_rate: 480, accuracy: 1e-4}\n"
+                         "camera: {type: tracking, actor: ann, offset: [1, 2, 3], smoothing: 1, fov: 50,"
+                         " aperture: 0.01, focus_distance: 4}\n"
+                         "lights:\n"
+                         "  - {type: sun, direction: [0, 0, -1], color: [1, 0.9, 0.8], intensity: 3, angle: 1}\n"
+                         "  - {type: point, position: [0, 0, 3], intensity: 100}\n"
+                         "render: {resolution: [640, 360], samples: 4, max_bounces: 2, shutter: 0.25}\n");
+  const Actor& ann = shot.actors[0];
+  EXPECT_DOUBLE_EQ(ann.startHeadingRad, M_PI / 2);
+  EXPECT_DOUBLE_EQ(ann.startPosition[1], 2);
+  EXPECT_TRUE(ann.allowFall);
+  EXPECT_DOUBLE_EQ(shot.environment.dynamicFriction, 0.7);
+  ASSERT_EQ(shot.environment.props.size(), 1u);
+  EXPECT_EQ(shot.environment.props[0].asset, "assets/props/box.obj");
+  EXPECT_DOUBLE_EQ(shot.environment.props[0].headingRad, M_PI / 4);
+  EXPECT_DOUBLE_EQ(shot.environment.props[0].scale[2], 2);
+  ASSERT_EQ(shot.disturbances.size(), 1u);
+  EXPECT_EQ(shot.disturbances[0].body, "torso");
+  EXPECT_DOUBLE_EQ(shot.disturbances[0].force[0], 60);
+  EXPECT_DOUBLE_EQ(shot.sim.accuracy, 1e-4);
+  EXPECT_EQ(shot.camera.actor, "ann");
+  EXPECT_DOUBLE_EQ(shot.camera.fovDeg, 50);
+  ASSERT_EQ(shot.lights.size(), 2u);
+  EXPECT_EQ(shot.lights[1].type, "point");
+  EXPECT_EQ(shot.render.width, 640);
+  EXPECT_DOUBLE_EQ(shot.render.shutter, 0.25);
+}
+
+// ---- one test per kind of mistake ----
+
+TEST_F(ShotTest, MalformedYaml) {
+  expectError("shot: test\nframes: [1, 48\nfps: 24\n", 3, 4, "", "YAML syntax error");
+}
+
+TEST_F(ShotTest, StringWhereNumberExpected) {
+  expectError(replaced(kMinimal, "fps: 24", "fps: fast"), 3, 6, "fps", "expected a number in fps, got 'fast'");
+}
+
+TEST_F(ShotTest, QuotedNumberIsAString) {
+  expectError(replaced(kMinimal, "fps: 24", "fps: \"24\""), 3, 6, "fps", "expected a number");
+}
+
+TEST_F(ShotTest, ScalarWhereListExpected) {
+  expectError(replaced(kMinimal, "frames: [1, 48]", "frames: 48"), 2, 9, "frames", "expected a list, got '48'");
+}
+
+TEST_F(ShotTest, FractionWhereWholeNumberExpected) {
+  expectError(replaced(kMinimal, "[1, 48]", "[1, 48.5]"), 2, 13, "frames[1]", "expected a whole number");
+}
+
+TEST_F(ShotTest, UnknownKeyWithSuggestion) {
+  expectError(replaced(kMinimal, "    behaviour: stand", "    behavior: stand"), 7, 5, "actors[0].behavior",
+              "unknown key 'behavior'; did you mean 'behaviour'?");
+}
+
+TEST_F(ShotTest, UnknownTopLevelKeyTransposed) {
+  expectError(replaced(kMinimal, "frames:", "frmaes:"), 2, 1, "frmaes", "did you mean 'frames'?");
+}
+
+TEST_F(ShotTest, UnknownKeyFarFromAnyListsAllowed) {
+  expectError(std::string(kMinimal) + "colour_grading: warm\n", 11, 1, "colour_grading", "allowed here: 'shot'");
+}
+
+TEST_F(ShotTest, KeyNotForThisCameraType) {
+  expectError(std::string(kMinimal) + "camera: {type: look_at, path: [[0, 0, 1], [1, 0, 1]]}\n", 11, 25, "camera.path",
+              "unknown key 'path' for a look_at camera");
+}
+
+TEST_F(ShotTest, MissingRequiredTopLevelKey) {
+  expectError(replaced(kMinimal, "fps: 24\n", ""), 1, 1, "", "missing required key 'fps'");
+}
+
+TEST_F(ShotTest, MissingRequiredActorKeyPointsAtTheActor) {
+  expectError(replaced(kMinimal, "    model: woman\n", ""), 5, 5, "actors[0]", "missing required key 'model'");
+}
+
+TEST_F(ShotTest, OutOfRangeStatesRangeAndUnit) {
+  expectError(replaced(kMinimal, "fps: 24", "fps: 300"), 3, 6, "fps", "300 fps is out of range; allowed: 1–240 fps");
+}
+
+TEST_F(ShotTest, OutOfRangeNested) {
+  expectError(std::string(kMinimal) + "environment:\n  ground:\n    stiffness: 10\n", 13, 16,
+              "environment.ground.stiffness", "10 N/m^1.5 is out of range; allowed: 10000–1e9 N/m^1.5");
+}
+
+TEST_F(ShotTest, DynamicFrictionAboveStatic) {
+  expectError(std::string(kMinimal) + "environment:\n  ground: {static_friction: 0.5, dynamic_friction: 0.6}\n", 12,
+              52, "environment.ground.dynamic_friction", "must not exceed static_friction");
+}
+
+TEST_F(ShotTest, LastFrameBeforeFirst) {
+  expectError(replaced(kMinimal, "[1, 48]", "[10, 5]"), 2, 14, "frames[1]", "allowed: 10–1e6");
+}
+
+TEST_F(ShotTest, ChoreographyTimeNotIncreasing) {
+  expectError(replaced(kMinimal, "{time: 1, pose: bow}", "{time: 0, pose: bow}"), 10, 16,
+              "actors[0].choreography[1].time", "strictly increasing");
+}
+
+TEST_F(ShotTest, ChoreographyTimeAfterTheShot) {
+  expectError(replaced(kMinimal, "{time: 1, pose: bow}", "{time: 2, pose: bow}"), 10, 16,
+              "actors[0].choreography[1].time", "allowed: 0 ≤ time < 2 s");
+}
+
+TEST_F(ShotTest, UnknownModelListsAllowed) {
+  expectError(replaced(kMinimal, "model: woman", "model: wman"), 6, 12, "actors[0].model",
+              "unknown model 'wman'; did you mean 'woman'? allowed: 'man', 'woman'");
+}
+
+TEST_F(ShotTest, UnknownBehaviourListsAllowed) {
+  expectError(replaced(kMinimal, "behaviour: stand", "behaviour: dance"), 7, 16, "actors[0].behaviour",
+              "unknown behaviour 'dance'; allowed: 'stand'");
+}
+
+TEST_F(ShotTest, UnknownPoseListsAllowed) {
+  expectError(replaced(kMinimal, "pose: bow", "pose: curtsy"), 10, 25, "actors[0].choreography[1].pose",
+              "unknown stand pose 'curtsy'; allowed: 'neutral', 'arms_raised', 'bend_forward', 'bow', 'arms_back'");
+}
+
+TEST_F(ShotTest, ParameterOfAnotherBehaviour) {
+  expectError(replaced(kMinimal, "pose: bow", "speed: 3"), 10, 19, "actors[0].choreography[1].speed",
+              "unknown key 'speed'");
+}
+
+TEST_F(ShotTest, UnknownDisturbanceBody) {
+  expectError(std::string(kMinimal) +
+                  "disturbances:\n  - {actor: ann, body: torsoo, start: 0.5, duration: 0.2, force: [60, 0, 0]}\n",
+              12, 24, "disturbances[0].body", "did you mean 'torso'? allowed: 'pelvis', 'torso', 'head'");
+}
+
+TEST_F(ShotTest, DisturbanceForNoActor) {
+  expectError(std::string(kMinimal) +
+                  "disturbances:\n  - {actor: bob, body: torso, start: 0.5, duration: 0.2, force: [60, 0, 0]}\n",
+              12, 13, "disturbances[0].actor", "unknown actor 'bob'; allowed: 'ann'");
+}
+
+TEST_F(ShotTest, DisturbanceTooStrong) {
+  expectError(std::string(kMinimal) +
+                  "disturbances:\n  - {actor: ann, body: torso, start: 0.5, duration: 0.2, force: [0, 3000, 0]}\n",
+              12, 65, "disturbances[0].force", "|force| = 3000 N is out of range; allowed: ≤ 2000 N");
+}
+
+TEST_F(ShotTest, AssetPathEscapingAssets) {
+  expectError(std::string(kMinimal) + "environment:\n  props:\n    - {name: x, asset: ../../etc/passwd}\n", 13, 24,
+              "environment.props[0].asset", "is outside assets/");
+}
+
+TEST_F(ShotTest, AssetPathInsideRootButOutsideAssets) {
+  expectError(std::string(kMinimal) + "environment:\n  props:\n    - {name: x, asset: assets/../secret.txt}\n", 13,
+              24, "environment.props[0].asset", "is outside assets/");
+}
+
+TEST_F(ShotTest, NonexistentAsset) {
+  expectError(std::string(kMinimal) + "environment:\n  props:\n    - {name: x, asset: assets/props/horse.obj}\n", 13,
+              24, "environment.props[0].asset", "'assets/props/horse.obj' does not exist");
+}
+
+TEST_F(ShotTest, DuplicateActorNames) {
+  expectError(std::string(kMinimal) + "  - {name: ann, model: man, behaviour: stand}\n", 11, 12, "actors[1].name",
+              "duplicate actor name 'ann' (also actors[0])");
+}
+
+TEST_F(ShotTest, DuplicateYamlKeys) {
+  expectError(replaced(kMinimal, "fps: 24\n", "fps: 24\nfps: 25\n"), 4, 1, "fps",
+              "duplicate key 'fps' (first given on line 3)");
+}
+
+TEST_F(ShotTest, EmptyFile) {
+  try {
+    load("");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.where().line, 0);
+    EXPECT_NE(std::string(error.what()).find("the file is empty"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(load("# only a comment\n\n"), InputError);
+}
+
+TEST_F(ShotTest, BinaryFileWithNul) {
+  expectError(std::string("shot: test\nfr\0mes: 1\n", 21), 2, 3, "", "NUL byte");
+}
+
+TEST_F(ShotTest, InvalidUtf8) {
+  expectError("shot: t\xC3\xA9st\nfps: \xFF\n", 2, 6, "", "invalid UTF-8 (byte 0xFF)");
+}
+
+TEST_F(ShotTest, FileThatDoesNotExist) {
+  const std::string missing = (root_ / "shots/nope.yaml").string();
+  try {
+    loadShot(missing, root_.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.where().file, missing);
+    EXPECT_EQ(error.where().line, 0);
+    EXPECT_NE(std::string(error.what()).find("no such file"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(ShotTest, NonFiniteNumbers) {
+  expectError(replaced(kMinimal, "fps: 24", "fps: .nan"), 3, 6, "fps", "'.nan' is not a finite number");
+  expectError(replaced(kMinimal, "{time: 1,", "{time: .inf,"), 10, 16, "actors[0].choreography[1].time",
+              "not a finite number");
+}
+
+TEST_F(ShotTest, NoActors) {
+  expectError("shot: test\nframes: [1, 48]\nfps: 24\nactors: []\n", 4, 9, "actors", "at least one actor");
+}
+
+TEST_F(ShotTest, BadShotName) {
+  expectError(replaced(kMinimal, "shot: test", "shot: My Shot"), 1, 7, "shot", "not a valid name");
+}
+
+// ---- the sim hash input ----
+
+TEST_F(ShotTest, CanonicalIgnoresCameraLightsRenderCommentsAndKeyOrder) {
+  const std::string base = simInputsCanonical(load(kMinimal));
+  EXPECT_EQ(base, simInputsCanonical(load(std::string(kMinimal) +
+                                          "camera: {type: dolly, path: [[0, 0, 1], [1, 0, 1]]}\n"
+                                          "lights: [{type: sky, intensity: 2}]\n"
+                                          "render: {samples: 64}\n")));
+  // Comments, order of top-level and nested keys, flow vs block style.
+  EXPECT_EQ(base, simInputsCanonical(load("# a comment\n"
+                                          "fps: 24   # per second\n"
+                                          "actors:\n"
+                                          "  - behaviour: stand\n"
+                                          "    model: woman\n"
+                                          "    name: ann\n"
+                                          "    choreography:\n"
+                                          "      - pose: neutral\n"
+                                          "        time: 0\n"
+                                          "      - {pose: bow, time: 1.0}\n"
+                                          "frames: [1, 48]\n"
+                                          "shot: test\n")));
+}
+
+TEST_F(ShotTest, CanonicalChangesWithChoreography) {
+  const std::string base = simInputsCanonical(load(kMinimal));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kMinimal, "pose: bow", "pose: arms_raised"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kMinimal, "{time: 1,", "{time: 1.0000000001,"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kMinimal, "{time: 1,", "{time: 1, ramp: 0.25,"))));
+  EXPECT_NE(base, simInputsCanonical(load(std::string(kMinimal) + "sim: {sample_rate: 480}\n")));
+}
+
+// ---- the shots in the repository ----
+
+bool modelsExist() {
+  std::error_code error;
+  for (fs::directory_iterator it(fs::path(ATHLETICS_SOURCE_DIR) / "assets/models", error), end;
+       !error && it != end; ++it) {
+    if (fs::exists(it->path() / "model.yaml")) return true;
+  }
+  return false;
+}
+
+TEST(RepositoryShots, EveryShotLoads) {
+  if (!modelsExist()) GTEST_SKIP() << "assets/models/*/model.yaml not generated yet";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(ATHLETICS_SOURCE_DIR) / "shots")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    EXPECT_NO_THROW({
+      try {
+        loadShot(entry.path().string(), ATHLETICS_SOURCE_DIR);
+      } catch (const InputError& error) {
+        ADD_FAILURE() << error.what();
+        throw;
+      }
+    }) << entry.path();
+  }
+  EXPECT_GE(count, 1);
+}
+
+// ---- athletics check ----
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr, in separate files so they can be told apart
+  std::string errors;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+CommandResult runAthletics(const std::string& arguments) {
+  const fs::path binary = fs::path(ATHLETICS_BINARY_DIR) / "bin/athletics";
+  const fs::path out = fs::temp_directory_path() / ("athletics_check_out_" + std::to_string(::getpid()));
+  const fs::path err = fs::temp_directory_path() / ("athletics_check_err_" + std::to_string(::getpid()));
+  const std::string command = "'" + binary.string() + "' " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.output = slurp(out);
+  result.errors = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return result;
+}
+
+bool athleticsBuilt() { return fs::exists(fs::path(ATHLETICS_BINARY_DIR) / "bin/athletics"); }
+
+TEST_F(ShotTest, CheckCommandRejectsBadShotWithExitCode2) {
+  if (!athleticsBuilt()) GTEST_SKIP() << "bin/athletics not built yet";
+  const std::string shot = write("shot.yaml", replaced(kMinimal, "fps: 24", "fps: 300"));
+  const CommandResult result = runAthletics("check '" + shot + "' --root '" + root_.string() + "'");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.errors.find(shot + ":3:6: fps: 300 fps is out of range"), std::string::npos) << result.errors;
+  EXPECT_EQ(result.output, "");
+}
+
+TEST_F(ShotTest, CheckCommandAcceptsGoodShot) {
+  if (!athleticsBuilt()) GTEST_SKIP() << "bin/athletics not built yet";
+  const std::string shot = write("shot.yaml", kMinimal);
+  const CommandResult result = runAthletics("check '" + shot + "' --root '" + root_.string() + "'");
+  EXPECT_EQ(result.exitCode, 0) << result.errors;
+  EXPECT_EQ(result.output, shot + ": ok: shot 'test', 1 actor, frames 1-48 at 24 fps (2.0 s)\n");
+}
+
+TEST(CheckCommand, RepositoryStandShot) {
+  if (!athleticsBuilt()) GTEST_SKIP() << "bin/athletics not built yet";
+  if (!modelsExist()) GTEST_SKIP() << "assets/models/*/model.yaml not generated yet";
+  const CommandResult result =
+      runAthletics(std::string("check '") + ATHLETICS_SOURCE_DIR + "/shots/stand.yaml'");
+  EXPECT_EQ(result.exitCode, 0) << result.errors;
+  EXPECT_NE(result.output.find("ok: shot 'stand', 1 actor, frames 1-240 at 24 fps (10.0 s)"), std::string::npos)
+      << result.output;
+}
+
+TEST(CheckCommand, HelpAndBadArguments) {
+  if (!athleticsBuilt()) GTEST_SKIP() << "bin/athletics not built yet";
+  const CommandResult help = runAthletics("check --help");
+  EXPECT_EQ(help.exitCode, 0);
+  EXPECT_NE(help.output.find("usage: athletics check"), std::string::npos) << help.output;
+  EXPECT_EQ(runAthletics("check").exitCode, 2);
+  EXPECT_EQ(runAthletics("check a.yaml --bogus").exitCode, 2);
+}
+
+}  // namespace
+}  // namespace athletics
