@@ -33,3 +33,23 @@ poses:
     neck_pitch: -15
     elbow_l_pitch: -5
     elbow_r_pitch: -5
+
+# Balance constants of sim/src/stand/stand_controller.cpp. Tuned by hand on shots/stand.yaml
+# and the push tests (tests/sim/stand_controller_test.cpp): raise each gain until the COM
+# settles within 0.5 s after a 60 N, 0.2 s push, back off where the ankles hit their torque limit.
+balance:
+  knee_bend_deg: 5              # knee flexion while standing
+  ankle_com_gain: 1.0           # rad/m: ankle set point per m of COM error (ankle strategy)
+  ankle_com_velocity_gain: 0.3  # rad/(m/s)
+  ankle_com_integral_gain: 0.5  # rad/(m s): removes the steady error a bow would leave
+  com_target_forward: 0.0       # m: COM target ahead of the support polygon's centroid
+  hip_strategy_gain: 2.0        # rad/m: pelvis pitch per m of capture-point excess
+  hip_strategy_deadband: 0.03   # m
+  hip_strategy_max_pitch_deg: 20
+  recover_speed: 0.08           # m/s: COM speed that starts the recover state
+  recover_hold: 0.4             # s: calm time before leaving recover
+  stance_gains_per_kg:          # stance-leg servo gains, N m/rad and N m s/rad per kg of body mass
+    hip:   {kp: 20.0, kd: 1.5}
+    knee:  {kp: 20.0, kd: 1.5}
+    ankle: {kp: 16.0, kd: 1.2}
+    toe:   {kp: 4.0,  kd: 0.2}

@@ -1,0 +1,53 @@
+// Whole-body quantities the controllers (and the cache) need: an actor's centre of mass, its
+// momentum, its support polygon, and inverse kinematics of a two-link limb.
+#pragma once
+
+#include <Simbody.h>
+
+#include <vector>
+
+#include "model/human_system.hpp"
+
+namespace athletics::sim {
+
+struct CenterOfMass {
+  SimTK::Vec3 position;  // m, world
+  SimTK::Vec3 velocity;  // m/s, world
+};
+
+// Needs Stage::Velocity.
+CenterOfMass actorCenterOfMass(const SimTK::SimbodyMatterSubsystem& matter, const ActorModel& actor,
+                               const SimTK::State& state);
+// Needs Stage::Acceleration. m/s², world.
+SimTK::Vec3 actorCenterOfMassAcceleration(const SimTK::SimbodyMatterSubsystem& matter, const ActorModel& actor,
+                                          const SimTK::State& state);
+// Angular momentum about the actor's centre of mass, world axes, kg·m²/s. Needs Stage::Velocity.
+SimTK::Vec3 actorAngularMomentum(const SimTK::SimbodyMatterSubsystem& matter, const ActorModel& actor,
+                                 const SimTK::State& state);
+
+// Convex hull (counter-clockwise, seen from above) of ground points.
+struct SupportPolygon {
+  std::vector<SimTK::Vec2> vertices;
+  SimTK::Vec2 centroid{0, 0};   // area centroid (mean of the points if degenerate)
+  bool empty() const { return vertices.empty(); }
+  // Signed distance from p to the boundary: positive inside, negative outside. m.
+  double signedDistance(const SimTK::Vec2& p) const;
+};
+SupportPolygon convexHull(std::vector<SimTK::Vec2> points);
+
+// The support polygon of the actor's spheres on the given segments that are within
+// `tolerance` of the ground (z of the sphere's lowest point). Needs Stage::Position.
+SupportPolygon supportPolygon(const SimTK::SimbodyMatterSubsystem& matter, const ActorModel& actor,
+                              const SimTK::State& state, const std::vector<int>& segments, double tolerance);
+
+// Planar two-link inverse kinematics (hip–knee–ankle, shoulder–elbow–wrist): the interior
+// flexion of the middle joint and the angle of the upper link from the line to the target,
+// for a target at `distance` (clamped to what the limb can reach). rad.
+struct TwoLinkSolution {
+  double middleFlexion = 0;      // 0 = straight
+  double upperOffset = 0;        // angle between the upper link and the root→target line
+  bool reachable = true;
+};
+TwoLinkSolution solveTwoLink(double upperLength, double lowerLength, double distance);
+
+}  // namespace athletics::sim

@@ -1,0 +1,21 @@
+#include "model/controller_factory.hpp"
+
+#include "athletics/errors.hpp"
+#include "stand/stand_controller.hpp"
+
+namespace athletics::sim {
+
+std::unique_ptr<ActorController> makeController(const ActorModel& actor, const SimTK::SimbodyMatterSubsystem& matter,
+                                                const std::string& projectRoot) {
+  const std::string& behaviour = actor.actor->behaviour;
+  if (behaviour == "stand")
+    return std::make_unique<StandController>(actor, matter, loadStandParameters(behaviourDataFiles(behaviour, projectRoot)[0]));
+  // loadShot already rejects unknown behaviours; reaching here is a bug, not bad input.
+  throw RunError("actor '" + actor.actor->name + "': no controller for behaviour '" + behaviour + "'");
+}
+
+std::vector<std::string> behaviourDataFiles(const std::string& behaviour, const std::string& projectRoot) {
+  return {projectRoot + "/assets/behaviours/" + behaviour + ".yaml"};
+}
+
+}  // namespace athletics::sim

@@ -1,0 +1,212 @@
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "athletics/errors.hpp"
+#include "athletics/hash.hpp"
+#include "athletics/sim.hpp"
+#include "controller/body_state.hpp"
+#include "model/controller_factory.hpp"
+#include "model/human_system.hpp"
+
+namespace athletics::sim {
+namespace {
+
+using namespace SimTK;
+
+// Controllers run at a fixed rate that is a whole multiple of the sample rate, so samples
+// fall on control ticks.
+constexpr double kMinControlRate = 1000;  // Hz
+// A segment other than the feet that presses on the ground with more than this is a fall.
+constexpr double kFallContactForce = 5;   // N
+// The pelvis below this fraction of its standing height is a fall.
+constexpr double kFallPelvisFraction = 0.45;
+
+void appendVec3(std::vector<double>& channel, const Vec3& v) { channel.insert(channel.end(), {v[0], v[1], v[2]}); }
+
+std::string formatTime(double t) {
+  std::ostringstream text;
+  text.precision(3);
+  text << std::fixed << t;
+  return text.str();
+}
+
+class Recorder {
+ public:
+  Recorder(sim::ShotSystem& shot, SimRecording& recording) : shot_(shot), recording_(recording) {
+    for (const ActorModel& actor : shot.actors()) {
+      ActorTrack track;
+      track.name = actor.actor->name;
+      track.model = actor.actor->model;
+      track.behaviour = actor.actor->behaviour;
+      track.mass = actor.mass;
+      track.stateNames = actor.controller->stateMachine().names();
+      for (const sim::SegmentDescription& segment : actor.description.segments) track.bodies.push_back({segment.name, {}, {}});
+      for (std::size_t j = 0; j < actor.jointNames.size(); ++j) {
+        JointTrack joint;
+        joint.name = actor.jointNames[j];
+        joint.dof = static_cast<int>(actor.jointDofs[j].size());
+        for (int dof : actor.jointDofs[j]) joint.dofNames.push_back(actor.dofs[dof].description->name);
+        track.joints.push_back(joint);
+      }
+      for (const sim::ContactHandle& contact : actor.contacts)
+        track.contacts.push_back({contact.name, actor.description.segments[contact.segment].name, {}, {}});
+      recording.actors.push_back(std::move(track));
+    }
+  }
+
+  // Records one sample; the state must be realized to Stage::Acceleration.
+  void record(const State& state) {
+    recording_.time.push_back(state.getTime());
+    for (std::size_t a = 0; a < shot_.actors().size(); ++a) {
+      const ActorModel& actor = shot_.actors()[a];
+      ActorTrack& track = recording_.actors[a];
+      const sim::CenterOfMass com = sim::actorCenterOfMass(shot_.matter(), actor, state);
+      appendVec3(track.com, com.position);
+      appendVec3(track.comVelocity, com.velocity);
+      appendVec3(track.comAcceleration, sim::actorCenterOfMassAcceleration(shot_.matter(), actor, state));
+      appendVec3(track.angularMomentum, sim::actorAngularMomentum(shot_.matter(), actor, state));
+      appendVec3(track.disturbanceForce, shot_.disturbanceForce(actor, state.getTime()));
+
+      shot_.contactForces(state, actor, contactForces_);
+      Vec3 totalContact(0);
+      for (std::size_t c = 0; c < actor.contacts.size(); ++c) {
+        const sim::ContactHandle& contact = actor.contacts[c];
+        const Vec3 center = actor.bodies[contact.segment].findStationLocationInGround(state, contact.centerInBody);
+        appendVec3(track.contacts[c].position, center - Vec3(0, 0, contact.radius));
+        appendVec3(track.contacts[c].force, contactForces_[c]);
+        totalContact += contactForces_[c];
+      }
+      appendVec3(track.contactForce, totalContact);
+
+      for (std::size_t b = 0; b < actor.bodies.size(); ++b) {
+        const Transform& X_GB = actor.bodies[b].getBodyTransform(state);
+        appendVec3(track.bodies[b].position, X_GB.p());
+        const Quaternion quaternion = X_GB.R().convertRotationToQuaternion();
+        track.bodies[b].orientation.insert(track.bodies[b].orientation.end(),
+                                           {quaternion[0], quaternion[1], quaternion[2], quaternion[3]});
+      }
+
+      shot_.servoTorques(state, actor, torques_, commands_);
+      for (std::size_t j = 0; j < actor.jointDofs.size(); ++j) {
+        JointTrack& joint = track.joints[j];
+        for (int dof : actor.jointDofs[j]) {
+          const sim::DofHandle& handle = actor.dofs[dof];
+          joint.angle.push_back(shot_.matter().getMobilizedBody(handle.body).getOneQ(state, handle.coordinate));
+          joint.desired.push_back(commands_[dof].angle);
+          joint.torque.push_back(torques_[dof]);
+        }
+      }
+      track.state.push_back(actor.controller->stateMachine().current());
+    }
+  }
+
+  void finish() {
+    for (std::size_t a = 0; a < shot_.actors().size(); ++a)
+      recording_.actors[a].events = shot_.actors()[a].controller->stateMachine().events();
+  }
+
+ private:
+  sim::ShotSystem& shot_;
+  SimRecording& recording_;
+  std::vector<Vec3> contactForces_;
+  std::vector<double> torques_;
+  std::vector<sim::ServoCommand> commands_;
+};
+
+// Stops the stage if an athlete has fallen or the state is no longer finite.
+void checkForFalls(sim::ShotSystem& shot, const State& state) {
+  std::vector<Vec3> forces;
+  for (const ActorModel& actor : shot.actors()) {
+    const std::string who = "actor '" + actor.actor->name + "' (" + actor.actor->behaviour + ", state '" +
+                            actor.controller->stateMachine().currentName() + "') at t = " + formatTime(state.getTime()) + " s";
+    const Vec3 pelvis = actor.bodies[0].getBodyOriginLocation(state);
+    if (!pelvis.isFinite()) throw RunError(who + ": the simulation became non-finite (NaN)");
+    if (actor.actor->allowFall) continue;
+    if (pelvis[2] < kFallPelvisFraction * actor.bodyOriginInModel[0][2])
+      throw RunError(who + ": fell: the pelvis dropped to " + formatTime(pelvis[2]) +
+                     " m; set allow_fall: true on the actor if the shot wants the fall");
+    shot.contactForces(state, actor, forces);
+    for (std::size_t c = 0; c < actor.contacts.size(); ++c) {
+      const int segment = actor.contacts[c].segment;
+      const bool isFoot = std::find(actor.footSegments.begin(), actor.footSegments.end(), segment) != actor.footSegments.end();
+      if (isFoot || actor.controller->allowsGroundContact(segment)) continue;
+      if (forces[c].norm() > kFallContactForce)
+        throw RunError(who + ": fell: '" + actor.description.segments[segment].name + "' touched the ground (contact '" +
+                       actor.contacts[c].name + "'); set allow_fall: true on the actor if the shot wants the fall");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace athletics::sim
+
+namespace athletics {
+
+using namespace SimTK;
+
+SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
+  sim::ShotSystem system(shot, config.projectRoot);
+  State state = system.makeInitialState();
+
+  SimRecording recording;
+  recording.toolVersion = ATHLETICS_VERSION;
+  recording.shotName = shot.name;
+  recording.inputHash = simInputHash(shot, config.projectRoot);
+  recording.sampleRate = shot.sim.sampleRate;
+  sim::Recorder recorder(system, recording);
+
+  const int ticksPerSample = std::max(1, static_cast<int>(std::ceil(sim::kMinControlRate / shot.sim.sampleRate)));
+  const double controlStep = 1.0 / (shot.sim.sampleRate * ticksPerSample);
+  const long samples = static_cast<long>(std::floor(shot.duration() * shot.sim.sampleRate + 1e-9)) + 1;
+
+  // Explicit, error-controlled integration; the contact and servo stiffness set the step.
+  RungeKuttaMersonIntegrator integrator(system.system());
+  integrator.setAccuracy(shot.sim.accuracy);
+  integrator.setReturnEveryInternalStep(false);
+  integrator.initialize(state);
+
+  system.system().realize(integrator.getState(), Stage::Acceleration);
+  recorder.record(integrator.getState());
+  for (long sample = 1; sample < samples; ++sample) {
+    for (int tick = 1; tick <= ticksPerSample; ++tick) {
+      const double t = (sample - 1 + static_cast<double>(tick) / ticksPerSample) / shot.sim.sampleRate;
+      integrator.stepTo(t);
+      if (integrator.isSimulationOver())
+        throw RunError("integration stopped at t = " + sim::formatTime(integrator.getTime()) + " s: " +
+                       Integrator::getTerminationReasonString(integrator.getTerminationReason()));
+      const State& current = integrator.getState();
+      for (sim::ActorModel& actor : system.actors()) actor.controller->update(current);
+      sim::checkForFalls(system, current);
+    }
+    system.system().realize(integrator.getState(), Stage::Acceleration);
+    recorder.record(integrator.getState());
+    if (config.progress) config.progress(integrator.getTime(), shot.duration());
+  }
+  recorder.finish();
+  return recording;
+}
+
+std::string simInputHash(const Shot& shot, const std::string& projectRoot) {
+  Hasher hasher(projectRoot);
+  hasher.add("format", "sim cache " + std::to_string(kSimCacheFormatVersion));
+  hasher.add("tool", ATHLETICS_VERSION);
+  hasher.add("shot", simInputsCanonical(shot));
+  std::set<std::string> models, behaviours;
+  for (const Actor& actor : shot.actors) {
+    models.insert(actor.model);
+    behaviours.insert(actor.behaviour);
+  }
+  for (const std::string& model : models) {
+    const sim::ModelDescription description = sim::loadModelDescription(projectRoot + "/assets/models/" + model + "/model.yaml");
+    for (const std::string& file : description.sourceFiles) hasher.addFile(file);
+  }
+  for (const std::string& behaviour : behaviours)
+    for (const std::string& file : sim::behaviourDataFiles(behaviour, projectRoot)) hasher.addFile(file);
+  return hasher.hexDigest();
+}
+
+}  // namespace athletics

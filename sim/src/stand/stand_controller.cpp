@@ -1,0 +1,251 @@
+#include "stand/stand_controller.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "athletics/errors.hpp"
+
+namespace athletics::sim {
+
+using namespace SimTK;
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180;
+constexpr double kGravity = 9.80665;
+constexpr double kContactTolerance = 0.02;  // m: a foot sphere this close to the ground supports
+constexpr double kIntegralLimit = 0.05;     // m·s: anti-windup for the COM integral
+
+double readNumber(const YAML::Node& map, const std::string& key, const std::string& file) {
+  const YAML::Node value = map[key];
+  if (!value) throw InputError({file, map.Mark().line + 1, map.Mark().column + 1}, "balance", "missing '" + key + "'");
+  try {
+    return value.as<double>();
+  } catch (const YAML::BadConversion&) {
+    throw InputError({file, value.Mark().line + 1, value.Mark().column + 1}, "balance." + key, "expected a number");
+  }
+}
+
+// Pitch (about the heading frame's y) and roll (about x) of a body, rad.
+Vec2 pitchRoll(const Rotation& R_HB) {
+  const Mat33& R = R_HB.asMat33();
+  return Vec2(std::atan2(R(0, 2), R(2, 2)), std::atan2(R(2, 1), R(2, 2)));
+}
+
+}  // namespace
+
+StandParameters loadStandParameters(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError({path, 0, 0}, "", "cannot read the stand behaviour's data file");
+  } catch (const YAML::Exception& error) {
+    throw InputError({path, error.mark.line + 1, error.mark.column + 1}, "", error.msg);
+  }
+  StandParameters parameters;
+  for (const auto& pose : root["poses"]) {
+    auto& angles = parameters.poses[pose.first.as<std::string>()];
+    if (pose.second.IsMap())
+      for (const auto& dof : pose.second) angles[dof.first.as<std::string>()] = dof.second.as<double>() * kDegToRad;
+  }
+  const YAML::Node balance = root["balance"];
+  if (!balance) throw InputError({path, 0, 0}, "balance", "missing the balance constants");
+  parameters.kneeBend = readNumber(balance, "knee_bend_deg", path) * kDegToRad;
+  parameters.ankleComGain = readNumber(balance, "ankle_com_gain", path);
+  parameters.ankleComVelocityGain = readNumber(balance, "ankle_com_velocity_gain", path);
+  parameters.ankleComIntegralGain = readNumber(balance, "ankle_com_integral_gain", path);
+  parameters.comTargetForward = readNumber(balance, "com_target_forward", path);
+  parameters.hipStrategyGain = readNumber(balance, "hip_strategy_gain", path);
+  parameters.hipStrategyDeadband = readNumber(balance, "hip_strategy_deadband", path);
+  parameters.hipStrategyMaxPitch = readNumber(balance, "hip_strategy_max_pitch_deg", path) * kDegToRad;
+  parameters.recoverSpeed = readNumber(balance, "recover_speed", path);
+  parameters.recoverHold = readNumber(balance, "recover_hold", path);
+  for (const auto& joint : balance["stance_gains_per_kg"]) {
+    const YAML::Node gains = joint.second;
+    parameters.stanceGainsPerKg[joint.first.as<std::string>()] = {readNumber(gains, "kp", path), readNumber(gains, "kd", path)};
+  }
+  return parameters;
+}
+
+StandController::StandController(const ActorModel& actor, const SimbodyMatterSubsystem& matter, StandParameters parameters)
+    : ActorController({"balance", "gesture", "recover"}, kBalance),
+      actor_(actor),
+      matter_(matter),
+      parameters_(std::move(parameters)) {
+  headingFromWorld_ = Rotation(-actor.actor->startHeadingRad, ZAxis);
+  const char* sides[2] = {"l", "r"};
+  isLegDof_.assign(actor.dofs.size(), false);
+  for (int s = 0; s < 2; ++s) {
+    const std::string side = sides[s];
+    const auto find = [&](const std::string& name) {
+      const int index = actor.dofIndex(name);
+      if (index >= 0) isLegDof_[index] = true;
+      return index;
+    };
+    legs_[s] = {find("hip_" + side + "_pitch"), find("hip_" + side + "_roll"), find("hip_" + side + "_yaw"),
+                find("knee_" + side + "_pitch"), find("ankle_" + side + "_pitch"), find("ankle_" + side + "_roll"),
+                find("toe_" + side + "_pitch")};
+  }
+  neutral_ = poseVector("neutral");
+  for (int s = 0; s < 2; ++s) {
+    if (legs_[s].knee >= 0) neutral_[legs_[s].knee] = parameters_.kneeBend;
+    // Ankle and hip flexion that keep the shank and the trunk vertical over a bent knee.
+    if (legs_[s].anklePitch >= 0) neutral_[legs_[s].anklePitch] = -parameters_.kneeBend / 2;
+    if (legs_[s].hipPitch >= 0) neutral_[legs_[s].hipPitch] = -parameters_.kneeBend / 2;
+  }
+
+  // Each choreography key blends from wherever the previous keys had taken the pose.
+  std::vector<double> current = neutral_;
+  for (const ChoreographyKey& key : actor.actor->choreography) {
+    const auto pose = key.names.find("pose");
+    if (pose == key.names.end()) continue;
+    PoseKey poseKey;
+    poseKey.blend = {key.time, key.ramp, 0, 1};
+    if (!keys_.empty()) {
+      const PoseKey& previous = keys_.back();
+      const double s = previous.blend.value(key.time);
+      for (std::size_t i = 0; i < current.size(); ++i) current[i] = previous.from[i] + (previous.to[i] - previous.from[i]) * s;
+    }
+    poseKey.from = current;
+    poseKey.to = poseVector(pose->second);
+    keys_.push_back(poseKey);
+  }
+  const double pelvisHeight = actor.bodyOriginInModel[0][2];
+  comHeight_ = std::max(0.5, pelvisHeight);
+}
+
+std::vector<double> StandController::poseVector(const std::string& pose) const {
+  std::vector<double> angles(actor_.dofs.size(), 0.0);
+  const auto found = parameters_.poses.find(pose);
+  if (found == parameters_.poses.end()) return angles;
+  for (const auto& [dofName, angle] : found->second) {
+    const int index = actor_.dofIndex(dofName);
+    if (index >= 0) angles[index] = angle;  // a DOF this model lacks (e.g. toes) is skipped
+  }
+  return angles;
+}
+
+void StandController::upperBodyPose(double time, std::vector<ServoCommand>& commands) const {
+  const PoseKey* active = nullptr;
+  for (const PoseKey& key : keys_)
+    if (key.blend.start <= time) active = &key;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    if (isLegDof_[i]) continue;
+    if (!active) {
+      commands[i].angle = neutral_[i];
+      continue;
+    }
+    const double delta = active->to[i] - active->from[i];
+    commands[i].angle = active->from[i] + delta * active->blend.value(time);
+    commands[i].velocity = delta * active->blend.rate(time);
+  }
+}
+
+StandController::Balance StandController::measureBalance(const SimTK::State& state) const {
+  Balance balance;
+  const CenterOfMass com = actorCenterOfMass(matter_, actor_, state);
+  SupportPolygon support = supportPolygon(matter_, actor_, state, actor_.footSegments, kContactTolerance);
+  if (support.empty()) support = supportPolygon(matter_, actor_, state, actor_.footSegments, Infinity);
+  const Vec3 target = Vec3(support.centroid[0], support.centroid[1], 0) +
+                      ~headingFromWorld_ * Vec3(parameters_.comTargetForward, 0, 0);
+  const Vec3 errorH = headingFromWorld_ * (com.position - target);
+  const Vec3 velocityH = headingFromWorld_ * com.velocity;
+  const double timeConstant = std::sqrt(comHeight_ / kGravity);  // capture point (linear inverted pendulum)
+  balance.error = Vec2(errorH[0], errorH[1]);
+  balance.velocity = Vec2(velocityH[0], velocityH[1]);
+  balance.captureError = balance.error + timeConstant * balance.velocity;
+  const Vec3 capture = com.position + timeConstant * Vec3(com.velocity[0], com.velocity[1], 0);
+  balance.margin = support.signedDistance(Vec2(capture[0], capture[1]));
+  return balance;
+}
+
+void StandController::command(const SimTK::State& state, std::vector<ServoCommand>& commands) const {
+  const std::size_t n = actor_.dofs.size();
+  commands.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    commands[i] = {neutral_[i], 0, actor_.dofs[i].description->kp, actor_.dofs[i].description->kd};
+  upperBodyPose(state.getTime(), commands);
+  if (state.getSystemStage() < Stage::Velocity) return;  // initial pose only
+
+  const Balance balance = measureBalance(state);
+  const MobilizedBody& pelvis = actor_.bodies[0];
+  const Vec2 pelvisTilt = pitchRoll(headingFromWorld_ * pelvis.getBodyRotation(state));
+  const Vec3 pelvisRate = headingFromWorld_ * pelvis.getBodyAngularVelocity(state);
+
+  // Hip strategy: pitch the pelvis (and the trunk with it) towards the fall, which pushes the
+  // hips the other way, once the capture point nears the edge of the feet.
+  double pelvisPitchTarget = 0;
+  if (machine_.current() == kRecover) {
+    const double forward = balance.captureError[0];
+    const double excess = std::max(0.0, std::abs(forward) - parameters_.hipStrategyDeadband);
+    pelvisPitchTarget = std::clamp(std::copysign(parameters_.hipStrategyGain * excess, forward),
+                                   -parameters_.hipStrategyMaxPitch, parameters_.hipStrategyMaxPitch);
+  }
+
+  const double mass = actor_.mass;
+  const auto stance = [&](int dof, const char* kind) {
+    const auto gains = parameters_.stanceGainsPerKg.find(kind);
+    if (dof < 0 || gains == parameters_.stanceGainsPerKg.end()) return;
+    commands[dof].kp = gains->second.first * mass;
+    commands[dof].kd = gains->second.second * mass;
+  };
+  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
+  const auto u = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneU(state, actor_.dofs[dof].coordinate); };
+
+  for (const LegDofs& leg : legs_) {
+    // Ankle strategy: lean the whole body back over the feet in proportion to the COM error.
+    const Vec2 ankleOffset = parameters_.ankleComGain * balance.error + parameters_.ankleComVelocityGain * balance.velocity +
+                             parameters_.ankleComIntegralGain * comErrorIntegral_;
+    if (leg.anklePitch >= 0) {
+      commands[leg.anklePitch].angle = neutral_[leg.anklePitch] + ankleOffset[0];
+      stance(leg.anklePitch, "ankle");
+    }
+    if (leg.ankleRoll >= 0) {
+      commands[leg.ankleRoll].angle = neutral_[leg.ankleRoll] - ankleOffset[1];
+      stance(leg.ankleRoll, "ankle");
+    }
+    // Stance hips servo the pelvis's world orientation (pitch and roll), as the paper's
+    // stance hip does for the runner's body.
+    if (leg.hipPitch >= 0) {
+      commands[leg.hipPitch].angle = q(leg.hipPitch) + (pelvisTilt[0] - pelvisPitchTarget);
+      commands[leg.hipPitch].velocity = u(leg.hipPitch) + pelvisRate[1];
+      stance(leg.hipPitch, "hip");
+    }
+    if (leg.hipRoll >= 0) {
+      commands[leg.hipRoll].angle = q(leg.hipRoll) + pelvisTilt[1];
+      commands[leg.hipRoll].velocity = u(leg.hipRoll) + pelvisRate[0];
+      stance(leg.hipRoll, "hip");
+    }
+    stance(leg.hipYaw, "hip");
+    stance(leg.knee, "knee");
+    stance(leg.toe, "toe");
+  }
+}
+
+void StandController::update(const SimTK::State& state) {
+  const double time = state.getTime();
+  const double dt = std::max(0.0, time - lastUpdate_);
+  lastUpdate_ = time;
+  if (state.getSystemStage() < Stage::Velocity) return;
+  const Balance balance = measureBalance(state);
+  comErrorIntegral_ += dt * balance.error;
+  for (int k = 0; k < 2; ++k) comErrorIntegral_[k] = std::clamp(comErrorIntegral_[k], -kIntegralLimit, kIntegralLimit);
+
+  const double speed = balance.velocity.norm();
+  const bool disturbed = speed > parameters_.recoverSpeed || balance.margin < parameters_.hipStrategyDeadband;
+  if (disturbed) calmSince_ = time;
+  if (machine_.current() == kRecover && time - calmSince_ < parameters_.recoverHold) return;
+  if (disturbed && time > 0.5) {  // the first half second is the athlete settling onto the ground
+    machine_.transition(kRecover, time);
+    return;
+  }
+  bool blending = false;
+  for (const PoseKey& key : keys_)
+    if (time >= key.blend.start && time < key.blend.start + key.blend.duration) blending = true;
+  machine_.transition(blending ? kGesture : kBalance, time);
+}
+
+}  // namespace athletics::sim

@@ -1,0 +1,77 @@
+// The standing balance controller ("Vaulting and Balancing" section of the paper): keeps the
+// centre of mass over the support polygon with the ankles (ankle strategy) and the stance
+// hips (hip strategy: the pelvis is servoed upright in the world, and pitched when a push
+// carries the capture point towards the edge of the feet), while choreographed upper-body
+// poses (raise arms, bend forward, bow, arms thrown back) play.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "controller/body_state.hpp"
+#include "controller/trajectory.hpp"
+#include "model/human_system.hpp"
+
+namespace athletics::sim {
+
+// assets/behaviours/stand.yaml: poses and the balance constants (tuning procedure documented
+// in that file).
+struct StandParameters {
+  std::map<std::string, std::map<std::string, double>> poses;  // pose -> DOF name -> rad
+  double kneeBend = 0.08;            // rad, knee flexion while standing
+  double ankleComGain = 1.0;         // rad/m     ankle set point per m of COM error
+  double ankleComVelocityGain = 0.3; // rad/(m/s) ankle set point per m/s of COM velocity
+  double ankleComIntegralGain = 0.5; // rad/(m·s)
+  double comTargetForward = 0.02;    // m, COM target ahead of the support polygon's centroid
+  double hipStrategyGain = 2.0;      // rad/m, pelvis pitch per m of capture-point excess
+  double hipStrategyDeadband = 0.03; // m, capture point margin before the hip strategy acts
+  double hipStrategyMaxPitch = 0.35; // rad
+  double recoverSpeed = 0.08;        // m/s, COM speed that starts the recover state
+  double recoverHold = 0.4;          // s, calm time before returning to balance
+  // Stance-leg servo gains per kg of body mass (the leg carries the body, not just the limb).
+  std::map<std::string, std::pair<double, double>> stanceGainsPerKg;  // joint kind -> kp, kd
+};
+StandParameters loadStandParameters(const std::string& path);
+
+class StandController : public ActorController {
+ public:
+  StandController(const ActorModel& actor, const SimTK::SimbodyMatterSubsystem& matter, StandParameters parameters);
+
+  void command(const SimTK::State& state, std::vector<ServoCommand>& commands) const override;
+  void update(const SimTK::State& state) override;
+
+ private:
+  enum State { kBalance, kGesture, kRecover };
+  struct PoseKey {
+    SmoothTransition blend;        // progress 0..1 of this key
+    std::vector<double> from, to;  // [dof] rad
+  };
+  struct Balance {
+    SimTK::Vec2 error;             // m, COM − target in the heading frame (forward, left)
+    SimTK::Vec2 velocity;          // m/s, heading frame
+    SimTK::Vec2 captureError;      // m, capture point − target
+    double margin = 0;             // m, capture point's distance inside the support polygon
+  };
+
+  void upperBodyPose(double time, std::vector<ServoCommand>& commands) const;
+  Balance measureBalance(const SimTK::State& state) const;
+  std::vector<double> poseVector(const std::string& pose) const;
+
+  const ActorModel& actor_;
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  StandParameters parameters_;
+  SimTK::Rotation headingFromWorld_;
+  std::vector<PoseKey> keys_;
+  std::vector<double> neutral_;                // [dof] rad
+  double comHeight_ = 1;                       // m, for the capture point
+  double calmSince_ = 0;
+  SimTK::Vec2 comErrorIntegral_{0, 0};         // m·s
+  double lastUpdate_ = 0;
+  // DOF indices, -1 where the model lacks the DOF.
+  struct LegDofs { int hipPitch, hipRoll, hipYaw, knee, anklePitch, ankleRoll, toe; };
+  LegDofs legs_[2];
+  std::vector<bool> isLegDof_;
+};
+
+}  // namespace athletics::sim
