@@ -177,6 +177,32 @@ TEST_F(ShotTest, KeyNotForThisCameraType) {
               "unknown key 'path' for a look_at camera");
 }
 
+TEST_F(ShotTest, TrackingCameraNeedsAnActor) {
+  expectError(std::string(kMinimal) + "camera: {type: tracking}\n", 11, 9, "camera", "missing required key 'actor'");
+  expectError(std::string(kMinimal) + "camera: {type: tracking, actor: bob}\n", 11, 33, "camera.actor",
+              "unknown actor 'bob'");
+}
+
+TEST_F(ShotTest, DollyPathNeedsTwoPoints) {
+  expectError(std::string(kMinimal) + "camera: {type: dolly, path: [[0, 0, 1]]}\n", 11, 29, "camera.path",
+              "at least 2 points");
+}
+
+TEST_F(ShotTest, UnknownCameraTypeSuggests) {
+  expectError(std::string(kMinimal) + "camera: {type: lookat}\n", 11, 16, "camera.type",
+              "unknown camera type 'lookat'; did you mean 'look_at'?");
+}
+
+TEST_F(ShotTest, LightKeyOfAnotherType) {
+  expectError(std::string(kMinimal) + "lights:\n  - {type: point, angle: 2}\n", 12, 19, "lights[0].angle",
+              "unknown key 'angle' for a point light");
+}
+
+TEST_F(ShotTest, ZeroLightDirection) {
+  expectError(std::string(kMinimal) + "lights:\n  - {type: sun, direction: [0, 0, 0]}\n", 12, 28,
+              "lights[0].direction", "cannot be [0, 0, 0]");
+}
+
 TEST_F(ShotTest, MissingRequiredTopLevelKey) {
   expectError(replaced(kMinimal, "fps: 24\n", ""), 1, 1, "", "missing required key 'fps'");
 }
@@ -396,11 +422,11 @@ std::string slurp(const fs::path& path) {
   return text.str();
 }
 
-CommandResult runAthletics(const std::string& arguments) {
+CommandResult runAthletics(const std::string& arguments, const std::string& environment = "") {
   const fs::path binary = fs::path(ATHLETICS_BINARY_DIR) / "bin/athletics";
   const fs::path out = fs::temp_directory_path() / ("athletics_check_out_" + std::to_string(::getpid()));
   const fs::path err = fs::temp_directory_path() / ("athletics_check_err_" + std::to_string(::getpid()));
-  const std::string command = "'" + binary.string() + "' " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string command = environment + "'" + binary.string() + "' " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   CommandResult result;
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -428,6 +454,13 @@ TEST_F(ShotTest, CheckCommandAcceptsGoodShot) {
   const CommandResult result = runAthletics("check '" + shot + "' --root '" + root_.string() + "'");
   EXPECT_EQ(result.exitCode, 0) << result.errors;
   EXPECT_EQ(result.output, shot + ": ok: shot 'test', 1 actor, frames 1-48 at 24 fps (2.0 s)\n");
+}
+
+TEST_F(ShotTest, CheckCommandTakesRootFromEnvironment) {
+  if (!athleticsBuilt()) GTEST_SKIP() << "bin/athletics not built yet";
+  const std::string shot = write("shot.yaml", kMinimal);
+  const CommandResult result = runAthletics("check '" + shot + "'", "ATHLETICS_ROOT='" + root_.string() + "' ");
+  EXPECT_EQ(result.exitCode, 0) << result.errors;
 }
 
 TEST(CheckCommand, RepositoryStandShot) {
