@@ -211,7 +211,7 @@ models:
       hand: [0.010, 0.0]
       thigh: [0.040, 0.020]
       shank: [0.020, 0.005]
-    contact_radii: {heel: 0.02, ball: 0.015, toe: 0.01, palm: 0.02, knee: 0.03, elbow: 0.025,
+    contact_radii: {heel: 0.02, ball: 0.015, toe: 0.01, palm: 0.02, knee: 0.025, elbow: 0.025,
                     buttock: 0.05, back: 0.05, head: 0.07}   # m, reference stature
 
   - name: woman              # the gymnast
@@ -254,5 +254,5 @@ models:
       hand: [0.010, 0.0]
       thigh: [0.040, 0.020]
       shank: [0.020, 0.005]
-    contact_radii: {heel: 0.02, ball: 0.015, toe: 0.01, palm: 0.02, knee: 0.03, elbow: 0.025,
+    contact_radii: {heel: 0.02, ball: 0.015, toe: 0.01, palm: 0.02, knee: 0.025, elbow: 0.025,
                     buttock: 0.05, back: 0.05, head: 0.07}

@@ -425,7 +425,7 @@ void ModelBuilder::build(const std::string& outputDir) {
     sided("toe_tip", twoPartFeet_ ? "toes" : "foot", sole(frac("toe_contact"), -0.3, rt), rt);
   }
   sided("palm", "hand", inside(hand, 0.35, -90, radius("palm")), radius("palm"));
-  sided("knee", "shank", inside(shank, 0.06, 0, radius("knee")), radius("knee"));
+  sided("knee", "shank", inside(shank, 0.10, 0, radius("knee")), radius("knee"));
   sided("elbow", "forearm", inside(forearm, 0.08, 180, radius("elbow")), radius("elbow"));
   contact("pelvis_buttock_l", "pelvis", inside(pelvis, 0.3, 150, radius("buttock")), radius("buttock"));
   contact("pelvis_buttock_r", "pelvis", inside(pelvis, 0.3, -150, radius("buttock")), radius("buttock"));
@@ -482,7 +482,7 @@ void ModelBuilder::build(const std::string& outputDir) {
     y << "  - name: " << s.name << "\n";
     y << "    mesh: " << file << "\n";
     y << "    density: " << fmt("%.0f", s.density) << "\n";
-    y << "    parent: \"" << s.parent << "\"\n";
+    y << "    parent: " << (s.parent.empty() ? "\"\"" : s.parent) << "\n";
     y << "    # computed: mass " << fmt("%.4f", s.props.mass) << " kg, centre of mass "
       << vec(s.props.centerOfMass) << "\n";
     if (s.parent.empty()) continue;

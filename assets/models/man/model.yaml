@@ -11,7 +11,7 @@ segments:               # parents before children; the first segment is the root
   - name: torso
     mesh: meshes/torso.obj
     density: 920
-    parent: "pelvis"
+    parent: pelvis
     # computed: mass 23.4103 kg, centre of mass [0.0061, 0.0000, 1.2648]
     joint:
       name: waist
@@ -23,7 +23,7 @@ segments:               # parents before children; the first segment is the root
   - name: head
     mesh: meshes/head.obj
     density: 1110
-    parent: "torso"
+    parent: torso
     # computed: mass 5.0315 kg, centre of mass [0.0046, 0.0000, 1.6525]
     joint:
       name: neck
@@ -35,7 +35,7 @@ segments:               # parents before children; the first segment is the root
   - name: upper_arm_l
     mesh: meshes/upper_arm_l.obj
     density: 1070
-    parent: "torso"
+    parent: torso
     # computed: mass 1.9647 kg, centre of mass [0.0001, 0.2083, 1.2981]
     joint:
       name: shoulder_l
@@ -47,7 +47,7 @@ segments:               # parents before children; the first segment is the root
   - name: upper_arm_r
     mesh: meshes/upper_arm_r.obj
     density: 1070
-    parent: "torso"
+    parent: torso
     # computed: mass 1.9647 kg, centre of mass [0.0001, -0.2083, 1.2981]
     joint:
       name: shoulder_r
@@ -59,7 +59,7 @@ segments:               # parents before children; the first segment is the root
   - name: forearm_l
     mesh: meshes/forearm_l.obj
     density: 1130
-    parent: "upper_arm_l"
+    parent: upper_arm_l
     # computed: mass 1.1745 kg, centre of mass [-0.0001, 0.2637, 1.0114]
     joint:
       name: elbow_l
@@ -69,7 +69,7 @@ segments:               # parents before children; the first segment is the root
   - name: forearm_r
     mesh: meshes/forearm_r.obj
     density: 1130
-    parent: "upper_arm_r"
+    parent: upper_arm_r
     # computed: mass 1.1745 kg, centre of mass [-0.0001, -0.2637, 1.0114]
     joint:
       name: elbow_r
@@ -79,7 +79,7 @@ segments:               # parents before children; the first segment is the root
   - name: hand_l
     mesh: meshes/hand_l.obj
     density: 1160
-    parent: "forearm_l"
+    parent: forearm_l
     # computed: mass 0.4423 kg, centre of mass [0.0014, 0.3090, 0.7768]
     joint:
       name: wrist_l
@@ -90,7 +90,7 @@ segments:               # parents before children; the first segment is the root
   - name: hand_r
     mesh: meshes/hand_r.obj
     density: 1160
-    parent: "forearm_r"
+    parent: forearm_r
     # computed: mass 0.4423 kg, centre of mass [0.0014, -0.3090, 0.7768]
     joint:
       name: wrist_r
@@ -101,7 +101,7 @@ segments:               # parents before children; the first segment is the root
   - name: thigh_l
     mesh: meshes/thigh_l.obj
     density: 1050
-    parent: "pelvis"
+    parent: pelvis
     # computed: mass 10.2660 kg, centre of mass [0.0032, 0.0975, 0.7759]
     joint:
       name: hip_l
@@ -113,7 +113,7 @@ segments:               # parents before children; the first segment is the root
   - name: thigh_r
     mesh: meshes/thigh_r.obj
     density: 1050
-    parent: "pelvis"
+    parent: pelvis
     # computed: mass 10.2660 kg, centre of mass [0.0032, -0.0975, 0.7759]
     joint:
       name: hip_r
@@ -125,7 +125,7 @@ segments:               # parents before children; the first segment is the root
   - name: shank_l
     mesh: meshes/shank_l.obj
     density: 1090
-    parent: "thigh_l"
+    parent: thigh_l
     # computed: mass 3.1392 kg, centre of mass [-0.0041, 0.0897, 0.3349]
     joint:
       name: knee_l
@@ -135,7 +135,7 @@ segments:               # parents before children; the first segment is the root
   - name: shank_r
     mesh: meshes/shank_r.obj
     density: 1090
-    parent: "thigh_r"
+    parent: thigh_r
     # computed: mass 3.1392 kg, centre of mass [-0.0041, -0.0897, 0.3349]
     joint:
       name: knee_r
@@ -145,7 +145,7 @@ segments:               # parents before children; the first segment is the root
   - name: foot_l
     mesh: meshes/foot_l.obj
     density: 1100
-    parent: "shank_l"
+    parent: shank_l
     # computed: mass 0.8593 kg, centre of mass [0.0308, 0.0900, 0.0357]
     joint:
       name: ankle_l
@@ -155,7 +155,7 @@ segments:               # parents before children; the first segment is the root
   - name: foot_r
     mesh: meshes/foot_r.obj
     density: 1100
-    parent: "shank_r"
+    parent: shank_r
     # computed: mass 0.8593 kg, centre of mass [0.0308, -0.0900, 0.0357]
     joint:
       name: ankle_r
@@ -165,7 +165,7 @@ segments:               # parents before children; the first segment is the root
   - name: toes_l
     mesh: meshes/toes_l.obj
     density: 1100
-    parent: "foot_l"
+    parent: foot_l
     # computed: mass 0.1344 kg, centre of mass [0.1571, 0.0829, 0.0133]
     joint:
       name: toe_l
@@ -175,7 +175,7 @@ segments:               # parents before children; the first segment is the root
   - name: toes_r
     mesh: meshes/toes_r.obj
     density: 1100
-    parent: "foot_r"
+    parent: foot_r
     # computed: mass 0.1344 kg, centre of mass [0.1571, -0.0829, 0.0133]
     joint:
       name: toe_r
@@ -195,8 +195,8 @@ contacts:               # spheres for compliant ground contact and fall detectio
   - {name: toes_r_toe_tip, segment: toes_r, position: [0.1860, -0.0711, 0.0100], radius: 0.0100}
   - {name: hand_l_palm, segment: hand_l, position: [0.0000, 0.3096, 0.7945], radius: 0.0200}
   - {name: hand_r_palm, segment: hand_r, position: [0.0000, -0.3096, 0.7945], radius: 0.0200}
-  - {name: shank_l_knee, segment: shank_l, position: [0.0305, 0.0900, 0.5077], radius: 0.0300}
-  - {name: shank_r_knee, segment: shank_r, position: [0.0305, -0.0900, 0.5077], radius: 0.0300}
+  - {name: shank_l_knee, segment: shank_l, position: [0.0304, 0.0900, 0.4948], radius: 0.0250}
+  - {name: shank_r_knee, segment: shank_r, position: [0.0304, -0.0900, 0.4948], radius: 0.0250}
   - {name: forearm_l_elbow, segment: forearm_l, position: [-0.0159, 0.2461, 1.1001], radius: 0.0250}
   - {name: forearm_r_elbow, segment: forearm_r, position: [-0.0159, -0.2461, 1.1001], radius: 0.0250}
   - {name: pelvis_buttock_l, segment: pelvis, position: [-0.0497, 0.0620, 0.9142], radius: 0.0500}

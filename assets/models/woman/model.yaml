@@ -11,7 +11,7 @@ segments:               # parents before children; the first segment is the root
   - name: torso
     mesh: meshes/torso.obj
     density: 920
-    parent: "pelvis"
+    parent: pelvis
     # computed: mass 15.0500 kg, centre of mass [0.0052, 0.0000, 1.1102]
     joint:
       name: waist
@@ -23,7 +23,7 @@ segments:               # parents before children; the first segment is the root
   - name: head
     mesh: meshes/head.obj
     density: 1110
-    parent: "torso"
+    parent: torso
     # computed: mass 3.3400 kg, centre of mass [0.0041, 0.0000, 1.4505]
     joint:
       name: neck
@@ -35,7 +35,7 @@ segments:               # parents before children; the first segment is the root
   - name: upper_arm_l
     mesh: meshes/upper_arm_l.obj
     density: 1070
-    parent: "torso"
+    parent: torso
     # computed: mass 1.2750 kg, centre of mass [0.0001, 0.1771, 1.1399]
     joint:
       name: shoulder_l
@@ -47,7 +47,7 @@ segments:               # parents before children; the first segment is the root
   - name: upper_arm_r
     mesh: meshes/upper_arm_r.obj
     density: 1070
-    parent: "torso"
+    parent: torso
     # computed: mass 1.2750 kg, centre of mass [0.0001, -0.1771, 1.1399]
     joint:
       name: shoulder_r
@@ -59,7 +59,7 @@ segments:               # parents before children; the first segment is the root
   - name: forearm_l
     mesh: meshes/forearm_l.obj
     density: 1130
-    parent: "upper_arm_l"
+    parent: upper_arm_l
     # computed: mass 0.6900 kg, centre of mass [-0.0001, 0.2301, 0.8891]
     joint:
       name: elbow_l
@@ -69,7 +69,7 @@ segments:               # parents before children; the first segment is the root
   - name: forearm_r
     mesh: meshes/forearm_r.obj
     density: 1130
-    parent: "upper_arm_r"
+    parent: upper_arm_r
     # computed: mass 0.6900 kg, centre of mass [-0.0001, -0.2301, 0.8891]
     joint:
       name: elbow_r
@@ -79,7 +79,7 @@ segments:               # parents before children; the first segment is the root
   - name: hand_l
     mesh: meshes/hand_l.obj
     density: 1160
-    parent: "forearm_l"
+    parent: forearm_l
     # computed: mass 0.2800 kg, centre of mass [0.0012, 0.2735, 0.6839]
     joint:
       name: wrist_l
@@ -90,7 +90,7 @@ segments:               # parents before children; the first segment is the root
   - name: hand_r
     mesh: meshes/hand_r.obj
     density: 1160
-    parent: "forearm_r"
+    parent: forearm_r
     # computed: mass 0.2800 kg, centre of mass [0.0012, -0.2735, 0.6839]
     joint:
       name: wrist_r
@@ -101,7 +101,7 @@ segments:               # parents before children; the first segment is the root
   - name: thigh_l
     mesh: meshes/thigh_l.obj
     density: 1050
-    parent: "pelvis"
+    parent: pelvis
     # computed: mass 7.3900 kg, centre of mass [0.0029, 0.0905, 0.6811]
     joint:
       name: hip_l
@@ -113,7 +113,7 @@ segments:               # parents before children; the first segment is the root
   - name: thigh_r
     mesh: meshes/thigh_r.obj
     density: 1050
-    parent: "pelvis"
+    parent: pelvis
     # computed: mass 7.3900 kg, centre of mass [0.0029, -0.0905, 0.6811]
     joint:
       name: hip_r
@@ -125,7 +125,7 @@ segments:               # parents before children; the first segment is the root
   - name: shank_l
     mesh: meshes/shank_l.obj
     density: 1090
-    parent: "thigh_l"
+    parent: thigh_l
     # computed: mass 2.4050 kg, centre of mass [-0.0038, 0.0834, 0.2939]
     joint:
       name: knee_l
@@ -135,7 +135,7 @@ segments:               # parents before children; the first segment is the root
   - name: shank_r
     mesh: meshes/shank_r.obj
     density: 1090
-    parent: "thigh_r"
+    parent: thigh_r
     # computed: mass 2.4050 kg, centre of mass [-0.0038, -0.0834, 0.2939]
     joint:
       name: knee_r
@@ -145,7 +145,7 @@ segments:               # parents before children; the first segment is the root
   - name: foot_l
     mesh: meshes/foot_l.obj
     density: 1100
-    parent: "shank_l"
+    parent: shank_l
     # computed: mass 0.6450 kg, centre of mass [0.0416, 0.0829, 0.0283]
     joint:
       name: ankle_l
@@ -156,7 +156,7 @@ segments:               # parents before children; the first segment is the root
   - name: foot_r
     mesh: meshes/foot_r.obj
     density: 1100
-    parent: "shank_r"
+    parent: shank_r
     # computed: mass 0.6450 kg, centre of mass [0.0416, -0.0829, 0.0283]
     joint:
       name: ankle_r
@@ -177,8 +177,8 @@ contacts:               # spheres for compliant ground contact and fall detectio
   - {name: foot_r_toe_tip, segment: foot_r, position: [0.1612, -0.0673, 0.0088], radius: 0.0088}
   - {name: hand_l_palm, segment: hand_l, position: [0.0000, 0.2742, 0.6995], radius: 0.0176}
   - {name: hand_r_palm, segment: hand_r, position: [0.0000, -0.2742, 0.6995], radius: 0.0176}
-  - {name: shank_l_knee, segment: shank_l, position: [0.0302, 0.0837, 0.4458], radius: 0.0263}
-  - {name: shank_r_knee, segment: shank_r, position: [0.0302, -0.0837, 0.4458], radius: 0.0263}
+  - {name: shank_l_knee, segment: shank_l, position: [0.0299, 0.0837, 0.4347], radius: 0.0219}
+  - {name: shank_r_knee, segment: shank_r, position: [0.0299, -0.0837, 0.4347], radius: 0.0219}
   - {name: forearm_l_elbow, segment: forearm_l, position: [-0.0115, 0.2132, 0.9671], radius: 0.0219}
   - {name: forearm_r_elbow, segment: forearm_r, position: [-0.0115, -0.2132, 0.9671], radius: 0.0219}
   - {name: pelvis_buttock_l, segment: pelvis, position: [-0.0488, 0.0591, 0.8024], radius: 0.0439}
