@@ -310,6 +310,12 @@ class Value {
   }
 
   Map map(const std::vector<std::string>& allowedKeys, const std::string& context = "") const;
+  // One key of a mapping, before its keys are checked: for a `type` that decides which other
+  // keys the mapping allows. Empty if this is not a mapping or has no such key.
+  std::optional<Value> peek(const std::string& key) const {
+    if (!node_.IsMap() || !node_[key].IsDefined()) return std::nullopt;
+    return Value(*file_, node_[key], path_.empty() ? key : path_ + "." + key, node_.Mark());
+  }
 
  private:
   static std::string countText(std::size_t minCount, std::size_t maxCount) {
@@ -661,15 +667,10 @@ struct Loader {
     if (auto v = m.get("accuracy")) shot.sim.accuracy = v->number(Range::between(1e-6, 1e-1, ""));
   }
 
-  // Keys that apply to every camera, and to each type on top.
+  // Some keys apply to every camera, others to one type only.
   void readCamera(const Value& value) {
     Camera& camera = shot.camera;
-    if (value.node().IsMap() && value.node()["type"].IsDefined()) {
-      camera.type = Map(value, {"type", "position", "target", "actor", "offset", "smoothing", "path", "fov",
-                                "aperture", "focus_distance"})
-                        .require("type")
-                        .choice({"look_at", "tracking", "dolly"}, "camera type");
-    }
+    if (auto type = value.peek("type")) camera.type = type->choice({"look_at", "tracking", "dolly"}, "camera type");
     std::vector<std::string> keys = {"type", "fov", "aperture", "focus_distance"};
     if (camera.type == "look_at") keys.insert(keys.end(), {"position", "target"});
     if (camera.type == "tracking") keys.insert(keys.end(), {"actor", "offset", "smoothing"});
@@ -692,11 +693,7 @@ struct Loader {
 
   Light readLight(const Value& item) {
     Light light;
-    if (item.node().IsMap() && item.node()["type"].IsDefined()) {
-      light.type = item.map({"type", "direction", "position", "color", "intensity", "angle", "size"})
-                       .require("type")
-                       .choice({"sun", "sky", "area", "point"}, "light type");
-    }
+    if (auto type = item.peek("type")) light.type = type->choice({"sun", "sky", "area", "point"}, "light type");
     std::vector<std::string> keys = {"type", "color", "intensity"};
     if (light.type == "sun") keys.insert(keys.end(), {"direction", "angle"});
     if (light.type == "area") keys.insert(keys.end(), {"position", "direction", "size"});
