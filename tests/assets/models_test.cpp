@@ -297,7 +297,7 @@ TEST_P(Models, LimbsDoNotIntersectTheBody) {
   EXPECT_LT(m.at("thigh_r").hi[1], 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Assets, Models, ::testing::Values("man", "woman"));
+INSTANTIATE_TEST_SUITE_P(models, Models, ::testing::Values("man", "woman"));
 
 }  // namespace
 }  // namespace athletics

@@ -107,7 +107,7 @@ void expectInertiaNear(const std::array<double, 9>& actual, const Mat3& expected
       EXPECT_NEAR(actual[3 * i + j], expected[i][j], tol * scale) << "component " << i << j;
 }
 
-TEST(MassProperties, RotatedOffsetBoxMatchesClosedForm) {
+TEST(mesh_MassProperties, RotatedOffsetBoxMatchesClosedForm) {
   const std::array<double, 3> h{0.3, 0.2, 0.05};
   const double density = 1070;
   TriangleMesh mesh = box(h);
@@ -137,7 +137,7 @@ TEST(MassProperties, RotatedOffsetBoxMatchesClosedForm) {
           << "component " << i << j;
 }
 
-TEST(MassProperties, AxisAlignedBoxHasDiagonalInertia) {
+TEST(mesh_MassProperties, AxisAlignedBoxHasDiagonalInertia) {
   const TriangleMesh mesh = box({0.5, 0.25, 0.1});
   const MassProperties p = computeMassProperties(mesh, 1000);
   const double m = 1000 * 1.0 * 0.5 * 0.2;
@@ -149,7 +149,7 @@ TEST(MassProperties, AxisAlignedBoxHasDiagonalInertia) {
   EXPECT_NEAR(p.inertiaAboutCom[5], 0, 1e-12);
 }
 
-TEST(MassProperties, FineSphereMatchesClosedForm) {
+TEST(mesh_MassProperties, FineSphereMatchesClosedForm) {
   const double r = 0.12, density = 1110;
   TriangleMesh mesh = uvSphere(r, 256, 512);
   transform(mesh, rotation(0, 0, 0), {0.3, 0.1, 1.7});
@@ -165,7 +165,7 @@ TEST(MassProperties, FineSphereMatchesClosedForm) {
                     1e-3);
 }
 
-TEST(MassProperties, FineTiltedCylinderMatchesClosedForm) {
+TEST(mesh_MassProperties, FineTiltedCylinderMatchesClosedForm) {
   const double r = 0.06, h = 0.4, density = 1050;
   TriangleMesh mesh = cylinder(r, h, 1024);
   const Mat3 rot = rotation(0.3, 0.5, 0);
@@ -186,26 +186,26 @@ TEST(MassProperties, FineTiltedCylinderMatchesClosedForm) {
   expectInertiaNear(p.inertiaAboutCom, expected, 1e-3);
 }
 
-TEST(MassProperties, InvertedMeshIsRejected) {
+TEST(mesh_MassProperties, InvertedMeshIsRejected) {
   TriangleMesh mesh = box({0.1, 0.1, 0.1});
   for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
   EXPECT_THROW(computeMassProperties(mesh, 1000), InputError);
 }
 
-TEST(ClosedAndOriented, OpenMeshIsDetected) {
+TEST(mesh_ClosedAndOriented, OpenMeshIsDetected) {
   TriangleMesh mesh = uvSphere(0.1, 8, 12);
   mesh.triangles.pop_back();
   const std::string problem = checkClosedAndOriented(mesh);
   EXPECT_NE(problem.find("open"), std::string::npos) << problem;
 }
 
-TEST(ClosedAndOriented, FlippedTriangleIsDetected) {
+TEST(mesh_ClosedAndOriented, FlippedTriangleIsDetected) {
   TriangleMesh mesh = box({0.1, 0.1, 0.1});
   std::swap(mesh.triangles[3][1], mesh.triangles[3][2]);
   EXPECT_NE(checkClosedAndOriented(mesh), "");
 }
 
-TEST(ClosedAndOriented, EmptyMeshIsAProblem) { EXPECT_NE(checkClosedAndOriented({}), ""); }
+TEST(mesh_ClosedAndOriented, EmptyMeshIsAProblem) { EXPECT_NE(checkClosedAndOriented({}), ""); }
 
 std::filesystem::path scratchDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
@@ -221,7 +221,7 @@ std::string slurp(const std::filesystem::path& path) {
   return s.str();
 }
 
-TEST(Obj, RoundTripKeepsGeometryAndBytesAreDeterministic) {
+TEST(mesh_Obj, RoundTripKeepsGeometryAndBytesAreDeterministic) {
   const auto dir = scratchDir("roundtrip");
   TriangleMesh mesh = uvSphere(0.1, 24, 32);
   transform(mesh, rotation(0.2, 0.1, 0.3), {0.5, -0.25, 1.0});
@@ -248,7 +248,7 @@ TEST(Obj, RoundTripKeepsGeometryAndBytesAreDeterministic) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Obj, MissingFileIsInputErrorNamingTheFile) {
+TEST(mesh_Obj, MissingFileIsInputErrorNamingTheFile) {
   const std::string path = "/nonexistent/dir/missing_mesh.obj";
   try {
     loadTriangleMesh(path);
@@ -259,7 +259,7 @@ TEST(Obj, MissingFileIsInputErrorNamingTheFile) {
   }
 }
 
-TEST(Obj, FileWithoutTrianglesIsInputError) {
+TEST(mesh_Obj, FileWithoutTrianglesIsInputError) {
   const auto dir = scratchDir("empty");
   const auto path = (dir / "points.obj").string();
   {
