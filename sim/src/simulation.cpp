@@ -1,7 +1,10 @@
 #include <Simbody.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -164,7 +167,15 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   const long samples = static_cast<long>(std::floor(shot.duration() * shot.sim.sampleRate + 1e-9)) + 1;
 
   // Explicit, error-controlled integration; the contact and servo stiffness set the step.
-  RungeKuttaMersonIntegrator integrator(system.system());
+  std::unique_ptr<Integrator> integratorOwner;
+  const char* which = std::getenv("ATHLETICS_INTEGRATOR");
+  const std::string kind = which ? which : "rkm";
+  if (kind == "cpodes") integratorOwner.reset(new CPodesIntegrator(system.system(), CPodes::BDF, CPodes::Newton));
+  else if (kind == "rk3") integratorOwner.reset(new RungeKutta3Integrator(system.system()));
+  else if (kind == "se2") integratorOwner.reset(new SemiExplicitEuler2Integrator(system.system()));
+  else if (kind == "verlet") integratorOwner.reset(new VerletIntegrator(system.system()));
+  else integratorOwner.reset(new RungeKuttaMersonIntegrator(system.system()));
+  Integrator& integrator = *integratorOwner;
   integrator.setAccuracy(shot.sim.accuracy);
   integrator.setReturnEveryInternalStep(false);
   integrator.initialize(state);
@@ -187,6 +198,8 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
     if (config.progress) config.progress(integrator.getTime(), shot.duration());
   }
   recorder.finish();
+  if (std::getenv("ATHLETICS_SIM_STATS"))
+    std::fprintf(stderr, "integrator: %d steps taken, %d attempted, %d error-test failures, %d realizations\n", integrator.getNumStepsTaken(), integrator.getNumStepsAttempted(), integrator.getNumErrorTestFailures(), integrator.getNumRealizations());
   return recording;
 }
 

@@ -204,7 +204,7 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
       stance(leg.anklePitch, "ankle");
     }
     if (leg.ankleRoll >= 0) {
-      commands[leg.ankleRoll].angle = neutral_[leg.ankleRoll] - ankleOffset[1];
+      commands[leg.ankleRoll].angle = neutral_[leg.ankleRoll] + ankleOffset[1];
       stance(leg.ankleRoll, "ankle");
     }
     // Stance hips servo the pelvis's world orientation (pitch and roll), as the paper's
