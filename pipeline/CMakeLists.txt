@@ -11,4 +11,4 @@ target_compile_definitions(athletics_pipeline PRIVATE ${HDF5_DEFINITIONS})
 # The command-line front end: build/bin/athletics.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(athletics ${CLI_SOURCES})
-target_link_libraries(athletics PRIVATE athletics_pipeline athletics_sim)
+target_link_libraries(athletics PRIVATE athletics_pipeline athletics_sim athletics_render)

@@ -1,0 +1,47 @@
+// The render stage: a shot plus its sim cache in, OpenEXR frames out
+// (renders/SHOT/SHOT.####.exr; channels and header documented in docs/render.md).
+// Embree, OpenEXR and assimp types stay inside render/src.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "athletics/shot.hpp"
+
+namespace athletics {
+
+// Bumped whenever the pixels a given input produces change (integrator, channels, header):
+// part of every frame's input hash, so a new renderer re-renders every frame.
+constexpr int kRenderFormatVersion = 1;
+
+struct RenderConfig {
+  std::string projectRoot;        // holds assets/ (models, materials, props)
+  std::string simCachePath;       // cache/SHOT/sim.h5
+  std::string outputDir;          // renders/SHOT/; frames are OUTPUTDIR/SHOT.####.exr
+  int firstFrame = -1;            // frame range to render, inclusive; -1 = the shot's own
+  int lastFrame = -1;
+  bool force = false;             // re-render frames whose EXR is up to date
+  int threads = 0;                // 0 = all cores
+  // Called after every frame (rendered or skipped) from the calling thread.
+  std::function<void(int framesDone, int framesTotal)> progress;
+  // Called once per frame with a one-line note ("frame 12 up to date, skipped").
+  std::function<void(const std::string&)> log;
+};
+
+struct RenderResult {
+  std::vector<std::string> written;   // EXR files rendered this run
+  std::vector<std::string> skipped;   // EXR files already up to date
+  double seconds = 0;                 // wall time of the whole run
+  double raysTraced = 0;              // rays of every kind, for benchmarks
+};
+
+// Renders the frames of `shot` from the sim cache. Throws InputError (a bad cache, a cache of
+// another shot, a missing or empty mesh, a frame outside the shot, non-finite transforms) or
+// RunError (Embree or EXR failure); a frame's EXR is either complete or absent.
+RenderResult runRender(const Shot& shot, const RenderConfig& config);
+
+// The EXR path of one frame: OUTPUTDIR/SHOT.####.exr.
+std::string framePath(const std::string& outputDir, const std::string& shotName, int frame);
+
+}  // namespace athletics

@@ -1,0 +1,168 @@
+#include "exr_output.hpp"
+
+#include <ImfChannelList.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfIntAttribute.h>
+#include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
+#include <ImfVecAttribute.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <half.h>
+
+#include "athletics/errors.hpp"
+
+namespace athletics::render {
+namespace {
+
+struct ChannelSpec {
+  const char* name;
+  Imf::PixelType type;
+  int plane;     // 0 rgba, 1 depth, 2 normal, 3 position, 4 id
+  int component;
+};
+
+const ChannelSpec kChannels[] = {
+    {"R", Imf::HALF, 0, 0},     {"G", Imf::HALF, 0, 1},     {"B", Imf::HALF, 0, 2},     {"A", Imf::HALF, 0, 3},
+    {"Z", Imf::FLOAT, 1, 0},    {"N.X", Imf::FLOAT, 2, 0},  {"N.Y", Imf::FLOAT, 2, 1},  {"N.Z", Imf::FLOAT, 2, 2},
+    {"P.X", Imf::FLOAT, 3, 0},  {"P.Y", Imf::FLOAT, 3, 1},  {"P.Z", Imf::FLOAT, 3, 2},  {"id", Imf::FLOAT, 4, 0},
+};
+
+int planeWidth(int plane) { return plane == 0 ? 4 : plane == 2 || plane == 3 ? 3 : 1; }
+
+std::vector<float>& planeOf(FrameImage& image, int plane) {
+  switch (plane) {
+    case 0: return image.rgba;
+    case 1: return image.depth;
+    case 2: return image.normal;
+    case 3: return image.position;
+    default: return image.id;
+  }
+}
+
+Imath::V3d toV3d(const D3& v) { return Imath::V3d(v[0], v[1], v[2]); }
+
+template <class Attribute, class Value>
+bool find(const Imf::Header& header, const char* name, Value& value) {
+  const Attribute* attribute = header.findTypedAttribute<Attribute>(name);
+  if (attribute) value = attribute->value();
+  return attribute != nullptr;
+}
+
+}  // namespace
+
+void FrameImage::resize(int w, int h) {
+  width = w;
+  height = h;
+  const size_t n = size_t(w) * size_t(h);
+  rgba.assign(4 * n, 0);
+  depth.assign(n, 0);
+  normal.assign(3 * n, 0);
+  position.assign(3 * n, 0);
+  id.assign(n, 0);
+}
+
+void writeFrameExr(const std::string& path, const FrameImage& image, const FrameInfo& info) {
+  const std::filesystem::path target(path);
+  const std::string temporary = (target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()))).string();
+  try {
+    Imf::Header header(image.width, image.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    header.insert("athletics/shot", Imf::StringAttribute(info.shot));
+    header.insert("athletics/frame", Imf::IntAttribute(info.frame));
+    header.insert("athletics/time", Imf::DoubleAttribute(info.time));
+    header.insert("athletics/samples", Imf::IntAttribute(info.samplesPerPixel));
+    header.insert("athletics/renderSeconds", Imf::DoubleAttribute(info.renderSeconds));
+    header.insert("athletics/cameraPosition", Imf::V3dAttribute(toV3d(info.cameraPosition)));
+    header.insert("athletics/cameraTarget", Imf::V3dAttribute(toV3d(info.cameraTarget)));
+    header.insert("athletics/fov", Imf::DoubleAttribute(info.fovDeg));
+    header.insert("athletics/ids", Imf::StringAttribute(info.idTable));
+    header.insert("athletics/inputHash", Imf::StringAttribute(info.inputHash));
+    header.insert("athletics/inputManifest", Imf::StringAttribute(info.inputManifest));
+
+    // RGBA are stored as half: convert into buffers of their own (EXR converts only on read).
+    const size_t n = size_t(image.width) * size_t(image.height);
+    std::vector<half> halves(4 * n);
+    for (size_t i = 0; i < 4 * n; ++i) halves[i] = half(image.rgba[i]);
+    Imf::FrameBuffer frame;
+    for (const ChannelSpec& c : kChannels) {
+      header.channels().insert(c.name, Imf::Channel(c.type));
+      const int w = planeWidth(c.plane);
+      if (c.plane == 0) {
+        frame.insert(c.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(halves.data() + c.component), w * sizeof(half),
+                                        w * sizeof(half) * image.width));
+      } else {
+        const std::vector<float>& plane = planeOf(const_cast<FrameImage&>(image), c.plane);
+        frame.insert(c.name, Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(plane.data() + c.component)),
+                                        w * sizeof(float), w * sizeof(float) * image.width));
+      }
+    }
+    {
+      Imf::OutputFile file(temporary.c_str(), header);
+      file.setFrameBuffer(frame);
+      file.writePixels(image.height);
+    }
+    std::filesystem::rename(temporary, target);
+  } catch (const std::exception& error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw RunError("cannot write " + path + ": " + error.what());
+  }
+}
+
+FrameImage readFrameExr(const std::string& path, FrameInfo* info) {
+  FrameImage image;
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i window = header.dataWindow();
+    image.resize(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+    Imf::FrameBuffer frame;
+    for (const ChannelSpec& c : kChannels) {
+      if (!header.channels().findChannel(c.name)) throw std::runtime_error(std::string("no channel '") + c.name + "'");
+      const int w = planeWidth(c.plane);
+      std::vector<float>& plane = planeOf(image, c.plane);
+      frame.insert(c.name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(plane.data() + c.component), w * sizeof(float),
+                                      w * sizeof(float) * image.width));
+    }
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    if (info) {
+      find<Imf::StringAttribute>(header, "athletics/shot", info->shot);
+      find<Imf::IntAttribute>(header, "athletics/frame", info->frame);
+      find<Imf::DoubleAttribute>(header, "athletics/time", info->time);
+      find<Imf::IntAttribute>(header, "athletics/samples", info->samplesPerPixel);
+      find<Imf::DoubleAttribute>(header, "athletics/renderSeconds", info->renderSeconds);
+      Imath::V3d v;
+      if (find<Imf::V3dAttribute>(header, "athletics/cameraPosition", v)) info->cameraPosition = {v.x, v.y, v.z};
+      if (find<Imf::V3dAttribute>(header, "athletics/cameraTarget", v)) info->cameraTarget = {v.x, v.y, v.z};
+      find<Imf::DoubleAttribute>(header, "athletics/fov", info->fovDeg);
+      find<Imf::StringAttribute>(header, "athletics/ids", info->idTable);
+      find<Imf::StringAttribute>(header, "athletics/inputHash", info->inputHash);
+      find<Imf::StringAttribute>(header, "athletics/inputManifest", info->inputManifest);
+    }
+  } catch (const std::exception& error) {
+    throw InputError(SourceLocation{path, 0, 0}, "", std::string("not a readable athletics frame: ") + error.what());
+  }
+  return image;
+}
+
+bool readFrameInputHash(const std::string& path, std::string& hash) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) return false;
+  try {
+    Imf::InputFile file(path.c_str());
+    // A file cut short still has a readable header: only trust a complete one.
+    if (!file.isComplete()) return false;
+    return find<Imf::StringAttribute>(file.header(), "athletics/inputHash", hash);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace athletics::render

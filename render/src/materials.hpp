@@ -1,0 +1,36 @@
+// Surface materials from assets/materials/*.yaml (docs/render.md): a diffuse albedo plus a
+// glossy layer (GGX, Schlick Fresnel), assigned to objects by name patterns.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render_math.hpp"
+
+namespace athletics::render {
+
+struct Material {
+  std::string name;
+  V3 albedo{0.5f, 0.5f, 0.5f};  // diffuse reflectance, linear RGB, 0–1
+  float specular = 0;           // reflectance of the glossy layer at normal incidence (F0), 0–1
+  float roughness = 0.5f;       // GGX α = roughness², 0.02–1
+};
+
+struct MaterialLibrary {
+  std::vector<Material> materials;   // [0] is the built-in grey default
+  struct Rule {
+    std::string pattern;             // glob over object names: "*/head", "ground", "prop/*"
+    int material = 0;
+  };
+  std::vector<Rule> rules;           // first match wins
+  std::vector<std::string> files;    // absolute paths read, sorted (they enter the input hash)
+
+  // Index of the material of an object named "ACTOR/SEGMENT", "ground" or "prop/NAME".
+  int lookup(const std::string& objectName) const;
+};
+
+// Reads every *.yaml in DIR in name order. Unknown keys, out-of-range numbers and rules naming
+// an unknown material are InputErrors with FILE:LINE:COL.
+MaterialLibrary loadMaterials(const std::string& directory);
+
+}  // namespace athletics::render

@@ -1,0 +1,31 @@
+// Render meshes: triangles with smooth vertex normals, in the frame the renderer instances
+// them from (a body frame, or a prop's own frame), single precision for Embree.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "athletics/mesh.hpp"
+#include "render_math.hpp"
+
+namespace athletics::render {
+
+struct RenderMesh {
+  std::string path;                          // where it was loaded from, for messages
+  std::vector<V3> positions;                 // [v] m, mesh frame
+  std::vector<V3> normals;                   // [v] unit, area-weighted smooth normals
+  std::vector<std::array<uint32_t, 3>> triangles;  // [t] counter-clockwise from outside
+};
+
+// Shifts `mesh` so that `origin` (mesh frame, m) becomes (0,0,0) and computes smooth normals
+// from the welded vertices (loadTriangleMesh joins identical positions, so normals are
+// continuous across the seams of the file). Degenerate triangles are dropped; throws
+// InputError naming `path` if nothing drawable is left or a coordinate is not finite.
+RenderMesh buildRenderMesh(const TriangleMesh& mesh, const D3& origin, const std::string& path);
+
+// loadTriangleMesh (assimp: OBJ, PLY, STL, glTF, ...) then buildRenderMesh at origin 0.
+RenderMesh loadRenderMesh(const std::string& path);
+
+}  // namespace athletics::render

@@ -1,0 +1,194 @@
+#include "scene.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "athletics/errors.hpp"
+
+namespace athletics::render {
+namespace {
+
+// Embree reports errors through one callback (as its tutorials do); we keep the first message
+// and turn it into a RunError at the next check instead of checking after every call.
+std::mutex gErrorMutex;
+std::string gError;
+
+void onEmbreeError(void*, RTCError code, const char* message) {
+  std::lock_guard<std::mutex> lock(gErrorMutex);
+  if (gError.empty()) gError = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+}
+
+void throwIfEmbreeFailed(const char* during) {
+  std::lock_guard<std::mutex> lock(gErrorMutex);
+  if (gError.empty()) return;
+  const std::string message = gError;
+  gError.clear();
+  throw RunError(std::string("render: ") + during + ": " + message);
+}
+
+RTCQuaternionDecomposition decomposition(const Rigid& x) {
+  RTCQuaternionDecomposition q;
+  rtcInitQuaternionDecomposition(&q);
+  q.scale_x = float(x.scale[0]);
+  q.scale_y = float(x.scale[1]);
+  q.scale_z = float(x.scale[2]);
+  q.quaternion_r = float(x.rotation.w);
+  q.quaternion_i = float(x.rotation.x);
+  q.quaternion_j = float(x.rotation.y);
+  q.quaternion_k = float(x.rotation.z);
+  q.translation_x = float(x.translation[0]);
+  q.translation_y = float(x.translation[1]);
+  q.translation_z = float(x.translation[2]);
+  return q;
+}
+
+bool samePose(const Rigid& a, const Rigid& b) {
+  return std::memcmp(&a, &b, sizeof(Rigid)) == 0;
+}
+
+}  // namespace
+
+Scene::Scene() {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw RunError("render: cannot create the Embree device");
+  rtcSetDeviceErrorFunction(device_, onEmbreeError, nullptr);
+  top_ = rtcNewScene(device_);
+  throwIfEmbreeFailed("creating the scene");
+}
+
+Scene::~Scene() {
+  for (RTCGeometry g : instances_) rtcReleaseGeometry(g);
+  for (RTCScene s : prototypeScenes_) rtcReleaseScene(s);
+  if (top_) rtcReleaseScene(top_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+int Scene::addPrototype(RenderMesh mesh) {
+  RTCScene scene = rtcNewScene(device_);
+  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.positions.size()));
+  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(uint32_t), mesh.triangles.size()));
+  throwIfEmbreeFailed(("allocating " + mesh.path).c_str());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    vertices[3 * i] = mesh.positions[i].x;
+    vertices[3 * i + 1] = mesh.positions[i].y;
+    vertices[3 * i + 2] = mesh.positions[i].z;
+  }
+  std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]));
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);  // built once, traced every frame
+  rtcCommitScene(scene);
+  throwIfEmbreeFailed(("building " + mesh.path).c_str());
+  prototypeScenes_.push_back(scene);
+  meshes_.push_back(std::move(mesh));
+  return int(meshes_.size()) - 1;
+}
+
+int Scene::addObject(SceneObject object) {
+  objects_.push_back(std::move(object));
+  RTCGeometry instance = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(instance, prototypeScenes_.at(objects_.back().prototype));
+  // Geometry ids are assigned in attach order starting at 0: id = object index.
+  rtcAttachGeometryByID(top_, instance, unsigned(objects_.size() - 1));
+  instances_.push_back(instance);
+  placeInstance(int(objects_.size()) - 1);
+  return int(objects_.size()) - 1;
+}
+
+void Scene::setPose(int object, const Rigid& open, const Rigid& close) {
+  objects_[object].open = open;
+  objects_[object].close = close;
+  placeInstance(object);
+}
+
+void Scene::placeInstance(int object) {
+  const SceneObject& o = objects_[object];
+  RTCGeometry instance = instances_[object];
+  if (samePose(o.open, o.close)) {
+    rtcSetGeometryTimeStepCount(instance, 1);
+    const std::array<float, 12> m = o.open.matrix();
+    rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
+  } else {
+    rtcSetGeometryTimeStepCount(instance, 2);
+    const RTCQuaternionDecomposition a = decomposition(o.open), b = decomposition(o.close);
+    rtcSetGeometryTransformQuaternion(instance, 0, &a);
+    rtcSetGeometryTransformQuaternion(instance, 1, &b);
+  }
+  rtcCommitGeometry(instance);
+}
+
+void Scene::commit() {
+  rtcCommitScene(top_);
+  throwIfEmbreeFailed("building the top-level scene");
+}
+
+size_t Scene::triangleCount() const {
+  size_t count = 0;
+  for (const SceneObject& o : objects_) count += meshes_[o.prototype].triangles.size();
+  return count;
+}
+
+bool Scene::intersect(V3 origin, V3 direction, float time, Hit& hit, float maxDistance) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = origin.x;
+  rh.ray.org_y = origin.y;
+  rh.ray.org_z = origin.z;
+  rh.ray.dir_x = direction.x;
+  rh.ray.dir_y = direction.y;
+  rh.ray.dir_z = direction.z;
+  rh.ray.tnear = 0;
+  rh.ray.tfar = maxDistance;
+  rh.ray.time = time;
+  rh.ray.mask = ~0u;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(top_, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+
+  const int object = int(rh.hit.instID[0]);
+  const SceneObject& o = objects_[object];
+  const RenderMesh& mesh = meshes_[o.prototype];
+  const auto& tri = mesh.triangles[rh.hit.primID];
+  const float u = rh.hit.u, v = rh.hit.v;
+  // The same pose Embree used for this ray's time (slerp, like its quaternion motion blur).
+  const Rigid pose = samePose(o.open, o.close) ? o.open : interpolate(o.open, o.close, time);
+  const V3 n = mesh.normals[tri[0]] * (1 - u - v) + mesh.normals[tri[1]] * u + mesh.normals[tri[2]] * v;
+  const V3 a = mesh.positions[tri[0]], b = mesh.positions[tri[1]], c = mesh.positions[tri[2]];
+  hit.object = object;
+  hit.distance = rh.ray.tfar;
+  hit.geometricNormal = pose.applyNormal(cross(b - a, c - a));
+  hit.shadingNormal = pose.applyNormal(n);
+  // World position from the barycentrics in object space: more precise than o + t·d far away.
+  const V3 local = a * (1 - u - v) + b * u + c * v;
+  hit.position = toV3(pose.apply({local.x, local.y, local.z}));
+  return true;
+}
+
+bool Scene::occluded(V3 origin, V3 direction, float time, float maxDistance) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = origin.x;
+  ray.org_y = origin.y;
+  ray.org_z = origin.z;
+  ray.dir_x = direction.x;
+  ray.dir_y = direction.y;
+  ray.dir_z = direction.z;
+  ray.tnear = 0;
+  ray.tfar = maxDistance;
+  ray.time = time;
+  ray.mask = ~0u;
+  ray.flags = 0;
+  rtcOccluded1(top_, &context, &ray);
+  return ray.tfar < 0;  // Embree sets tfar = −inf on a hit
+}
+
+}  // namespace athletics::render

@@ -1,0 +1,64 @@
+// The Embree scene: every rigid mesh is built once as its own BVH (a prototype) and placed
+// per frame by an instance in the top-level scene (two-level BVH), so a new frame only
+// rebuilds the small top level. Instances carry two time steps (shutter open and close) when
+// they move, for motion blur by Embree's quaternion instance interpolation.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <string>
+#include <vector>
+
+#include "meshes.hpp"
+#include "render_math.hpp"
+
+namespace athletics::render {
+
+struct SceneObject {
+  std::string name;      // "ACTOR/SEGMENT", "ground", "prop/NAME": the id table's names
+  int prototype = 0;
+  int material = 0;
+  Rigid open, close;     // object-to-world at shutter open and close
+};
+
+struct Hit {
+  float distance = 0;    // along the ray, m (ray directions are unit)
+  V3 position;           // world, m
+  V3 geometricNormal;    // world, unit, facing the ray's origin side as modelled (outward)
+  V3 shadingNormal;      // world, unit, interpolated vertex normals
+  int object = -1;       // index into objects()
+};
+
+class Scene {
+ public:
+  Scene();
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  int addPrototype(RenderMesh mesh);          // returns its index
+  int addObject(SceneObject object);          // returns its index; id = index + 1
+  void setPose(int object, const Rigid& open, const Rigid& close);
+  // Builds what changed. Throws RunError with Embree's message on failure.
+  void commit();
+
+  // `time` in [0,1] across the shutter.
+  bool intersect(V3 origin, V3 direction, float time, Hit& hit, float maxDistance = 1e30f) const;
+  bool occluded(V3 origin, V3 direction, float time, float maxDistance) const;
+
+  const std::vector<SceneObject>& objects() const { return objects_; }
+  const std::vector<RenderMesh>& prototypes() const { return meshes_; }
+  size_t triangleCount() const;               // of all placed objects
+  RTCScene top() const { return top_; }       // for the benchmark's raw-Embree comparison
+
+ private:
+  void placeInstance(int object);
+  RTCDevice device_ = nullptr;
+  RTCScene top_ = nullptr;
+  std::vector<RenderMesh> meshes_;
+  std::vector<RTCScene> prototypeScenes_;
+  std::vector<SceneObject> objects_;
+  std::vector<RTCGeometry> instances_;
+};
+
+}  // namespace athletics::render

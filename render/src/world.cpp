@@ -1,0 +1,90 @@
+#include "world.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "animation.hpp"
+#include "athletics/errors.hpp"
+#include "model_asset.hpp"
+
+namespace athletics::render {
+namespace {
+
+std::string under(const std::string& root, const std::string& relative) {
+  return (std::filesystem::path(root) / relative).string();
+}
+
+}  // namespace
+
+World::World(const Shot& shot, const SimRecording& recording, const std::string& cachePath,
+             const std::string& projectRoot)
+    : scene_(std::make_unique<Scene>()), recording_(recording) {
+  materials_ = loadMaterials(under(projectRoot, "assets/materials"));
+  files_ = materials_.files;
+
+  auto addStatic = [&](const std::string& name, const std::string& path, const Rigid& placement) {
+    files_.push_back(path);
+    const int prototype = scene_->addPrototype(loadRenderMesh(path));
+    scene_->addObject(SceneObject{name, prototype, materials_.lookup(name), placement, placement});
+  };
+  addStatic("ground", under(projectRoot, kFloorAsset), Rigid{});
+  for (const Prop& prop : shot.environment.props) {
+    Rigid placement;
+    placement.rotation = Quat{std::cos(prop.headingRad / 2), 0, 0, std::sin(prop.headingRad / 2)};
+    placement.translation = prop.position;
+    placement.scale = prop.scale;
+    addStatic("prop/" + prop.name, under(projectRoot, prop.asset), placement);
+  }
+
+  // One prototype per segment of each model, shared by every actor of that model.
+  std::map<std::string, std::pair<ModelAsset, std::vector<int>>> models;
+  for (const Actor& actor : shot.actors) {
+    const ActorTrack* track = nullptr;
+    for (const ActorTrack& candidate : recording.actors)
+      if (candidate.name == actor.name) track = &candidate;
+    if (!track)
+      throw InputError(SourceLocation{cachePath, 0, 0}, "",
+                       "actor '" + actor.name + "' of the shot is not in the sim cache: re-run the sim stage");
+    auto found = models.find(actor.model);
+    if (found == models.end()) {
+      ModelAsset model = loadModelAsset(projectRoot, actor.model);
+      files_.push_back(model.yamlPath);
+      std::vector<int> prototypes;
+      for (SegmentAsset& segment : model.segments) {
+        files_.push_back(segment.meshPath);
+        prototypes.push_back(scene_->addPrototype(segment.mesh));
+      }
+      found = models.emplace(actor.model, std::make_pair(std::move(model), std::move(prototypes))).first;
+    }
+    const ModelAsset& model = found->second.first;
+    for (size_t s = 0; s < model.segments.size(); ++s) {
+      const std::string& segment = model.segments[s].name;
+      const BodyTrack* body = nullptr;
+      for (const BodyTrack& candidate : track->bodies)
+        if (candidate.name == segment) body = &candidate;
+      if (!body)
+        throw InputError(SourceLocation{cachePath, 0, 0}, "",
+                         "actors/" + actor.name + " has no body '" + segment + "' of model '" + actor.model +
+                             "' (" + model.yamlPath + "): the cache was made from another model; re-run the sim stage");
+      const std::string name = actor.name + "/" + segment;
+      const int object = scene_->addObject(SceneObject{name, found->second.second[s], materials_.lookup(name), {}, {}});
+      bindings_.push_back({object, body});
+    }
+  }
+}
+
+void World::pose(double tOpen, double tClose) {
+  const SampleSpan open = locate(recording_.time, tOpen), close = locate(recording_.time, tClose);
+  for (const Binding& b : bindings_) scene_->setPose(b.object, bodyPose(*b.body, open), bodyPose(*b.body, close));
+  scene_->commit();
+}
+
+std::string World::idTable() const {
+  std::string table = "0 none\n";
+  for (size_t i = 0; i < scene_->objects().size(); ++i)
+    table += std::to_string(i + 1) + " " + scene_->objects()[i].name + "\n";
+  return table;
+}
+
+}  // namespace athletics::render
