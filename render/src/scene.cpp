@@ -54,6 +54,7 @@ Scene::Scene() {
   if (!device_) throw RunError("render: cannot create the Embree device");
   rtcSetDeviceErrorFunction(device_, onEmbreeError, nullptr);
   top_ = rtcNewScene(device_);
+  rtcSetSceneFlags(top_, RTC_SCENE_FLAG_ROBUST);
   throwIfEmbreeFailed("creating the scene");
 }
 
@@ -82,6 +83,9 @@ int Scene::addPrototype(RenderMesh mesh) {
   rtcAttachGeometry(scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);  // built once, traced every frame
+  // Watertight triangle tests: without them a ray can slip between two triangles of a closed
+  // mesh and light its inside (dark speckles of one sample in a pixel).
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
   rtcCommitScene(scene);
   throwIfEmbreeFailed(("building " + mesh.path).c_str());
   prototypeScenes_.push_back(scene);
