@@ -157,8 +157,17 @@ bool readFrameInputHash(const std::string& path, std::string& hash) {
   if (!std::filesystem::is_regular_file(path, error)) return false;
   try {
     Imf::InputFile file(path.c_str());
-    // A file cut short still has a readable header: only trust a complete one.
+    // A damaged file can still have a readable header: trust the hash only if every chunk
+    // decompresses (reading one channel decodes every chunk; a few ms against seconds of
+    // rendering).
     if (!file.isComplete()) return false;
+    const Imath::Box2i window = file.header().dataWindow();
+    const int width = window.max.x - window.min.x + 1;
+    std::vector<float> alpha(size_t(width) * size_t(window.max.y - window.min.y + 1));
+    Imf::FrameBuffer frame;
+    frame.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(alpha.data()), sizeof(float), sizeof(float) * width));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
     return find<Imf::StringAttribute>(file.header(), "athletics/inputHash", hash);
   } catch (const std::exception&) {
     return false;

@@ -19,13 +19,13 @@ struct Material {
 struct MaterialLibrary {
   std::vector<Material> materials;   // [0] is the built-in grey default
   struct Rule {
-    std::string pattern;             // glob over object names: "*/head", "ground", "prop/*"
+    std::string pattern;             // glob over object names: "*/head", "ground", "prop:*"
     int material = 0;
   };
   std::vector<Rule> rules;           // first match wins
   std::vector<std::string> files;    // absolute paths read, sorted (they enter the input hash)
 
-  // Index of the material of an object named "ACTOR/SEGMENT", "ground" or "prop/NAME".
+  // Index of the material of an object named "ACTOR/SEGMENT", "ground" or "prop:NAME".
   int lookup(const std::string& objectName) const;
 };
 

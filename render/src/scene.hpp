@@ -15,7 +15,7 @@
 namespace athletics::render {
 
 struct SceneObject {
-  std::string name;      // "ACTOR/SEGMENT", "ground", "prop/NAME": the id table's names
+  std::string name;      // "ACTOR/SEGMENT", "ground", "prop:NAME": the id table's names
   int prototype = 0;
   int material = 0;
   Rigid open, close;     // object-to-world at shutter open and close

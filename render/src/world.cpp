@@ -34,7 +34,7 @@ World::World(const Shot& shot, const SimRecording& recording, const std::string&
     placement.rotation = Quat{std::cos(prop.headingRad / 2), 0, 0, std::sin(prop.headingRad / 2)};
     placement.translation = prop.position;
     placement.scale = prop.scale;
-    addStatic("prop/" + prop.name, under(projectRoot, prop.asset), placement);
+    addStatic("prop:" + prop.name, under(projectRoot, prop.asset), placement);
   }
 
   // One prototype per segment of each model, shared by every actor of that model.

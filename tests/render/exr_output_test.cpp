@@ -1,0 +1,99 @@
+// Frames written by writeFrameExr read back through OpenEXR, channel by channel.
+#include "exr_output.hpp"
+
+#include <ImfChannelList.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "athletics/errors.hpp"
+#include "render_test_support.hpp"
+
+namespace athletics::render {
+namespace {
+
+TEST(ExrOutput, EveryChannelAndAttributeReadsBack) {
+  const std::string dir = testing_support::renderTempDir("exr");
+  FrameImage image;
+  image.resize(7, 5);
+  for (size_t i = 0; i < 35; ++i) {
+    for (int c = 0; c < 4; ++c) image.rgba[4 * i + c] = 0.25f * c + 0.5f;  // exact in half
+    image.depth[i] = 1.5f + 0.001f * i;
+    for (int c = 0; c < 3; ++c) {
+      image.normal[3 * i + c] = 0.1f * c - 0.3f + 1e-4f * i;
+      image.position[3 * i + c] = 10.0f * c + 0.123456f * i;
+    }
+    image.id[i] = float(i % 4);
+  }
+  FrameInfo info;
+  info.shot = "tiny";
+  info.frame = 42;
+  info.time = 1.25;
+  info.samplesPerPixel = 16;
+  info.renderSeconds = 0.5;
+  info.cameraPosition = {1, 2, 3};
+  info.cameraTarget = {0, 0, 1};
+  info.fovDeg = 35;
+  info.idTable = "0 none\n1 ground\n";
+  info.inputHash = std::string(64, 'c');
+  const std::string path = dir + "/tiny.0042.exr";
+  writeFrameExr(path, image, info);
+
+  FrameInfo back;
+  const FrameImage read = readFrameExr(path, &back);
+  EXPECT_EQ(read.width, 7);
+  EXPECT_EQ(read.height, 5);
+  EXPECT_EQ(read.rgba, image.rgba);
+  EXPECT_EQ(read.depth, image.depth);
+  EXPECT_EQ(read.normal, image.normal);
+  EXPECT_EQ(read.position, image.position);
+  EXPECT_EQ(read.id, image.id);
+  EXPECT_EQ(back.shot, "tiny");
+  EXPECT_EQ(back.frame, 42);
+  EXPECT_EQ(back.time, 1.25);
+  EXPECT_EQ(back.samplesPerPixel, 16);
+  EXPECT_EQ(back.cameraPosition, info.cameraPosition);
+  EXPECT_EQ(back.cameraTarget, info.cameraTarget);
+  EXPECT_EQ(back.fovDeg, 35);
+  EXPECT_EQ(back.idTable, info.idTable);
+  std::string hash;
+  ASSERT_TRUE(readFrameInputHash(path, hash));
+  EXPECT_EQ(hash, info.inputHash);
+
+  // The file itself: half colour, float data, ZIP, and no temporary left beside it.
+  Imf::InputFile file(path.c_str());
+  EXPECT_EQ(file.header().compression(), Imf::ZIP_COMPRESSION);
+  EXPECT_EQ(file.header().channels().findChannel("R")->type, Imf::HALF);
+  EXPECT_EQ(file.header().channels().findChannel("Z")->type, Imf::FLOAT);
+  EXPECT_EQ(file.header().channels().findChannel("P.X")->type, Imf::FLOAT);
+  EXPECT_EQ(file.header().channels().findChannel("id")->type, Imf::FLOAT);
+  size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 1u);
+}
+
+TEST(ExrOutput, ATruncatedFileHasNoTrustedHashAndDoesNotRead) {
+  const std::string dir = testing_support::renderTempDir("exr_truncated");
+  FrameImage image;
+  image.resize(64, 64);
+  FrameInfo info;
+  info.inputHash = "abc";
+  const std::string path = dir + "/f.exr";
+  writeFrameExr(path, image, info);
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 40);
+  std::string hash;
+  EXPECT_FALSE(readFrameInputHash(path, hash));
+  EXPECT_THROW(readFrameExr(path), InputError);
+  EXPECT_FALSE(readFrameInputHash(dir + "/missing.exr", hash));
+}
+
+TEST(ExrOutput, AnUnwritableTargetIsARunError) {
+  FrameImage image;
+  image.resize(2, 2);
+  EXPECT_THROW(writeFrameExr("/nonexistent-dir/f.exr", image, FrameInfo{}), RunError);
+}
+
+}  // namespace
+}  // namespace athletics::render

@@ -1,0 +1,62 @@
+// Render meshes load through assimp from the formats Debian's assimp-testmodels ship, and
+// malformed or empty files are rejected with the file named.
+#include "meshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "athletics/errors.hpp"
+
+namespace athletics::render {
+namespace {
+
+const std::string kModels = "/usr/share/assimp/models";
+
+class TestModels : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TestModels, LoadWithUnitNormals) {
+  const std::string path = kModels + "/" + GetParam();
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "install assimp-testmodels for " << path;
+  const RenderMesh mesh = loadRenderMesh(path);
+  EXPECT_GT(mesh.triangles.size(), 0u);
+  ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
+  for (const V3& n : mesh.normals) EXPECT_NEAR(length(n), 1, 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, TestModels,
+                         ::testing::Values("OBJ/box.obj", "OBJ/spider.obj", "PLY/cube.ply", "PLY/cube_binary.ply",
+                                           "STL/Spider_binary.stl", "STL/sphereWithHole.stl",
+                                           "glTF2/BoxTextured-glTF/BoxTextured.gltf",
+                                           "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"));
+
+class Malformed : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Malformed, AreRejectedNamingTheFile) {
+  const std::string path = kModels + "/" + GetParam();
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "install assimp-testmodels for " << path;
+  try {
+    loadRenderMesh(path);
+    ADD_FAILURE() << path << " loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, Malformed,
+                         ::testing::Values("invalid/empty.obj", "invalid/empty.ply", "invalid/empty.off",
+                                           "OBJ/testpoints.obj", "PLY/points.ply", "invalid/missing-file.obj"));
+
+TEST(Meshes, SmoothNormalsOfAClosedBoxPointOutwardAlongTheDiagonals) {
+  TriangleMesh cube;
+  for (int i = 0; i < 8; ++i) cube.vertices.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  cube.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const RenderMesh mesh = buildRenderMesh(cube, {0.5, 0.5, 0.5}, "cube");
+  for (size_t i = 0; i < mesh.positions.size(); ++i) EXPECT_GT(dot(mesh.normals[i], normalize(mesh.positions[i])), 0.5f);
+  cube.triangles = {{0, 0, 1}};  // only a degenerate triangle
+  EXPECT_THROW(buildRenderMesh(cube, {0, 0, 0}, "cube"), InputError);
+}
+
+}  // namespace
+}  // namespace athletics::render
