@@ -34,7 +34,7 @@ class Malformed : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Malformed, AreRejectedNamingTheFile) {
   const std::string path = kModels + "/" + GetParam();
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "install assimp-testmodels for " << path;
+  if (!std::filesystem::exists(kModels)) GTEST_SKIP() << "install assimp-testmodels for " << kModels;
   try {
     loadRenderMesh(path);
     ADD_FAILURE() << path << " loaded";
