@@ -42,12 +42,14 @@ balance:
   ankle_com_gain: 1.0           # rad/m: ankle set point per m of COM error (ankle strategy)
   ankle_com_velocity_gain: 0.3  # rad/(m/s)
   ankle_com_integral_gain: 0.5  # rad/(m s): removes the steady error a bow would leave
-  com_target_forward: 0.0       # m: COM target ahead of the support polygon's centroid
+  com_target_forward: -0.02     # m: COM target ahead of the support polygon's centroid
   hip_strategy_gain: 2.0        # rad/m: pelvis pitch per m of capture-point excess
   hip_strategy_deadband: 0.03   # m
   hip_strategy_max_pitch_deg: 20
   recover_speed: 0.08           # m/s: COM speed that starts the recover state
   recover_hold: 0.4             # s: calm time before leaving recover
+  cop_margin: 0.8               # ankle torque kept to what moves the COP this far to heel/toe
+  feed_forward_lead: 0.3        # s: that lean starts this long before the pose
   stance_gains_per_kg:          # stance-leg servo gains, N m/rad and N m s/rad per kg of body mass
     hip:   {kp: 20.0, kd: 1.5}
     knee:  {kp: 20.0, kd: 1.5}

@@ -26,6 +26,8 @@ const char* kSimUsage =
     "  -o, --output FILE  the cache to write (required), e.g. cache/stand/sim.h5\n"
     "  --force            simulate even if the cache is up to date\n"
     "  --quiet            no progress output\n"
+    "  --failed FILE      if the run fails (a fall), write what was simulated up to the\n"
+    "                     failure to FILE (never to the cache itself) for inspection\n"
     "  --root DIR         project root holding assets/ (default: $ATHLETICS_ROOT, else the\n"
     "                     source tree this program was built from)\n"
     "  --help             print this and exit\n";
@@ -45,7 +47,7 @@ bool cacheIsCurrent(const std::string& path, const std::string& inputHash) {
 }  // namespace
 
 int runSim(const std::vector<std::string>& args) {
-  std::string shotPath, output, root = defaultProjectRoot();
+  std::string shotPath, output, failedOutput, root = defaultProjectRoot();
   bool force = false, quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
@@ -53,9 +55,9 @@ int runSim(const std::vector<std::string>& args) {
       std::fputs(kSimUsage, stdout);
       return kExitOk;
     }
-    if (arg == "-o" || arg == "--output" || arg == "--root") {
+    if (arg == "-o" || arg == "--output" || arg == "--root" || arg == "--failed") {
       if (i + 1 == args.size()) return badArguments(arg + " needs a value");
-      (arg == "--root" ? root : output) = args[++i];
+      (arg == "--root" ? root : arg == "--failed" ? failedOutput : output) = args[++i];
     } else if (arg == "--force") {
       force = true;
     } else if (arg == "--quiet") {
@@ -85,7 +87,19 @@ int runSim(const std::vector<std::string>& args) {
   SimConfig config;
   config.projectRoot = root;
   config.progress = [&](double done, double total) { progress.update(done, total); };
-  const SimRecording recording = runSimulation(shot, config);
+  SimRecording failedRecording;
+  if (!failedOutput.empty()) config.recordingOnFailure = &failedRecording;
+  SimRecording recording;
+  try {
+    recording = runSimulation(shot, config);
+  } catch (const RunError&) {
+    progress.finish("failed");
+    if (!failedOutput.empty()) {
+      writeSimCache(failedOutput, failedRecording);
+      std::fprintf(stderr, "sim %s: wrote what was simulated before the failure to %s\n", shot.name.c_str(), failedOutput.c_str());
+    }
+    throw;
+  }
   writeSimCache(output, recording);
   progress.finish("wrote " + output + " (" + std::to_string(recording.time.size()) + " samples at " +
                   std::to_string(static_cast<int>(recording.sampleRate)) + " Hz)");

@@ -120,6 +120,13 @@ class Recorder {
   std::vector<sim::ServoCommand> commands_;
 };
 
+std::string describeControllerStates(const ShotSystem& shot) {
+  std::string text;
+  for (const ActorModel& actor : shot.actors())
+    text += (text.empty() ? "" : ", ") + actor.actor->name + " in '" + actor.controller->stateMachine().currentName() + "'";
+  return text;
+}
+
 // Stops the stage if an athlete has fallen or the state is no longer finite.
 void checkForFalls(sim::ShotSystem& shot, const State& state) {
   std::vector<Vec3> forces;
@@ -163,39 +170,43 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   sim::Recorder recorder(system, recording);
 
   const int ticksPerSample = std::max(1, static_cast<int>(std::ceil(sim::kMinControlRate / shot.sim.sampleRate)));
-  const double controlStep = 1.0 / (shot.sim.sampleRate * ticksPerSample);
   const long samples = static_cast<long>(std::floor(shot.duration() * shot.sim.sampleRate + 1e-9)) + 1;
 
-  // Explicit, error-controlled integration; the contact and servo stiffness set the step.
-  std::unique_ptr<Integrator> integratorOwner;
-  const char* which = std::getenv("ATHLETICS_INTEGRATOR");
-  const std::string kind = which ? which : "rkm";
-  if (kind == "cpodes") integratorOwner.reset(new CPodesIntegrator(system.system(), CPodes::BDF, CPodes::Newton));
-  else if (kind == "rk3") integratorOwner.reset(new RungeKutta3Integrator(system.system()));
-  else if (kind == "se2") integratorOwner.reset(new SemiExplicitEuler2Integrator(system.system()));
-  else if (kind == "verlet") integratorOwner.reset(new VerletIntegrator(system.system()));
-  else integratorOwner.reset(new RungeKuttaMersonIntegrator(system.system()));
-  Integrator& integrator = *integratorOwner;
+  // Implicit (BDF, Newton) integration: stiff ground contact, sticking friction and servo
+  // damping on light distal segments make explicit methods take ~50 µs steps; BDF takes
+  // millisecond steps on the same system (measured: BENCHMARKS.md).
+  CPodesIntegrator integrator(system.system(), CPodes::BDF, CPodes::Newton);
   integrator.setAccuracy(shot.sim.accuracy);
   integrator.setReturnEveryInternalStep(false);
   integrator.initialize(state);
 
-  system.system().realize(integrator.getState(), Stage::Acceleration);
-  recorder.record(integrator.getState());
-  for (long sample = 1; sample < samples; ++sample) {
-    for (int tick = 1; tick <= ticksPerSample; ++tick) {
-      const double t = (sample - 1 + static_cast<double>(tick) / ticksPerSample) / shot.sim.sampleRate;
-      integrator.stepTo(t);
-      if (integrator.isSimulationOver())
-        throw RunError("integration stopped at t = " + sim::formatTime(integrator.getTime()) + " s: " +
-                       Integrator::getTerminationReasonString(integrator.getTerminationReason()));
-      const State& current = integrator.getState();
-      for (sim::ActorModel& actor : system.actors()) actor.controller->update(current);
-      sim::checkForFalls(system, current);
-    }
+  try {
     system.system().realize(integrator.getState(), Stage::Acceleration);
     recorder.record(integrator.getState());
-    if (config.progress) config.progress(integrator.getTime(), shot.duration());
+    for (long sample = 1; sample < samples; ++sample) {
+      for (int tick = 1; tick <= ticksPerSample; ++tick) {
+        const double t = (sample - 1 + static_cast<double>(tick) / ticksPerSample) / shot.sim.sampleRate;
+        // stepTo also returns at the start of a continuous interval; a few returns short of
+        // the tick are normal, a stall is a failure.
+        for (int attempt = 0; attempt < 4 && integrator.getTime() < t - 1e-12 && !integrator.isSimulationOver(); ++attempt)
+          integrator.stepTo(t);
+        if (integrator.isSimulationOver() || integrator.getTime() < t - 1e-12)
+          throw RunError("integration stopped at t = " + sim::formatTime(integrator.getTime()) + " s: " +
+                         (integrator.isSimulationOver() ? Integrator::getTerminationReasonString(integrator.getTerminationReason())
+                                                        : std::string("the integrator could not reach the next control tick")) +
+                         " (states: " + sim::describeControllerStates(system) + ")");
+        const State& current = integrator.getState();
+        for (sim::ActorModel& actor : system.actors()) actor.controller->update(current);
+        sim::checkForFalls(system, current);
+      }
+      system.system().realize(integrator.getState(), Stage::Acceleration);
+      recorder.record(integrator.getState());
+      if (config.progress) config.progress(integrator.getTime(), shot.duration());
+    }
+  } catch (const RunError&) {
+    recorder.finish();
+    if (config.recordingOnFailure) *config.recordingOnFailure = recording;
+    throw;
   }
   recorder.finish();
   if (std::getenv("ATHLETICS_SIM_STATS"))

@@ -13,6 +13,9 @@ struct SimConfig {
   std::string projectRoot;   // where assets/ lives
   // Called now and then with the simulated time reached and the shot's duration, s.
   std::function<void(double simulatedTime, double duration)> progress;
+  // If set, a run that fails (a fall, a numerical failure) leaves what it recorded up to the
+  // failure here, so it can be written to a separate file and inspected.
+  SimRecording* recordingOnFailure = nullptr;
 };
 
 // Simulates the shot from t = 0 to shot.duration() and records it at shot.sim.sampleRate.

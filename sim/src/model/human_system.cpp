@@ -103,6 +103,10 @@ constexpr double kLimitDissipation = 1.0;  // s/rad (Hunt–Crossley-style)
 // effective stiffness and dissipation (Simbody combines the two in series).
 constexpr double kSphereStiffnessFactor = 1000;
 
+// Simbody's friction is viscous below this slip speed. A planted foot must not creep, so it
+// is small; the stiffness that follows is what the implicit integrator is for.
+constexpr double kStictionTransitionVelocity = 1e-3;  // m/s
+
 }  // namespace
 
 int ActorModel::dofIndex(const std::string& dofName) const {
@@ -123,7 +127,7 @@ ShotSystem::ShotSystem(const Shot& shot, const std::string& projectRoot)
                                env.dynamicFriction, env.viscousFriction);
   matter_.Ground().updBody().addContactSurface(
       Transform(Rotation(Pi / 2, YAxis), Vec3(0)), ContactSurface(ContactGeometry::HalfSpace(), ground));
-  contact_.setTransitionVelocity(0.05);  // m/s: slip speed below which friction is "sticking"
+  contact_.setTransitionVelocity(kStictionTransitionVelocity);
 
   for (std::size_t i = 0; i < shot.actors.size(); ++i) addActor(shot.actors[i], projectRoot, static_cast<int>(i));
 
@@ -250,7 +254,7 @@ void ShotSystem::servoTorques(const State& state, const ActorModel& actor, std::
     const ServoCommand& c = commands[i];
     const double tau = c.kp * (c.angle - angle) + c.kd * (c.velocity - rate);  // equation 7
     const double limit = dof.description->torqueLimit;
-    torques[i] = std::clamp(tau, -limit, limit);
+    torques[i] = std::clamp(tau, std::max(-limit, c.minTorque), std::min(limit, c.maxTorque));
   }
 }
 

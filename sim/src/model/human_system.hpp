@@ -33,6 +33,9 @@ struct ServoCommand {
   double angle = 0;              // θd, rad
   double velocity = 0;           // θ̇d, rad/s
   double kp = 0, kd = 0;         // N·m/rad, N·m·s/rad
+  // Extra torque bounds a controller may impose inside the model's ±torque_limit (e.g. what
+  // a planted foot can transmit without tipping), N·m.
+  double minTorque = -SimTK::Infinity, maxTorque = SimTK::Infinity;
 };
 
 // A controller computes every DOF's servo command from the state. It is evaluated inside the

@@ -63,6 +63,8 @@ StandParameters loadStandParameters(const std::string& path) {
   parameters.hipStrategyMaxPitch = readNumber(balance, "hip_strategy_max_pitch_deg", path) * kDegToRad;
   parameters.recoverSpeed = readNumber(balance, "recover_speed", path);
   parameters.recoverHold = readNumber(balance, "recover_hold", path);
+  parameters.copMargin = readNumber(balance, "cop_margin", path);
+  parameters.feedForwardLead = readNumber(balance, "feed_forward_lead", path);
   for (const auto& joint : balance["stance_gains_per_kg"]) {
     const YAML::Node gains = joint.second;
     parameters.stanceGainsPerKg[joint.first.as<std::string>()] = {readNumber(gains, "kp", path), readNumber(gains, "kd", path)};
@@ -113,6 +115,17 @@ StandController::StandController(const ActorModel& actor, const SimbodyMatterSub
     poseKey.to = poseVector(pose->second);
     keys_.push_back(poseKey);
   }
+  // The foot's reach from the ankle to its rearmost and foremost ground spheres (on the foot
+  // and, for two-part feet, the toes), along the foot, m; model frame of the reference pose.
+  for (int s = 0; s < 2; ++s) footSegment_[s] = actor.description.segmentIndex(s == 0 ? "foot_l" : "foot_r");
+  const Vec3 ankle = actor.bodyOriginInModel[footSegment_[0]];
+  for (const ContactSphere& sphere : actor.description.contacts) {
+    const std::string& segment = actor.description.segments[sphere.segment].name;
+    if (segment != "foot_l" && segment != "toes_l") continue;
+    const double x = sphere.center[0] - ankle[0];
+    footHeel_ = std::max(footHeel_, -x);
+    footToe_ = std::max(footToe_, x);
+  }
   const double pelvisHeight = actor.bodyOriginInModel[0][2];
   comHeight_ = std::max(0.5, pelvisHeight);
 }
@@ -126,6 +139,39 @@ std::vector<double> StandController::poseVector(const std::string& pose) const {
     if (index >= 0) angles[index] = angle;  // a DOF this model lacks (e.g. toes) is skipped
   }
   return angles;
+}
+
+void StandController::computePoseComShifts() {
+  // A fresh default state, not a copy of the integrator's (whose cache entries are tied to it).
+  SimTK::State scratch = matter_.getSystem().getDefaultState();
+  const auto comForward = [&](const std::vector<double>& pose) {
+    for (std::size_t i = 0; i < pose.size(); ++i) {
+      const DofHandle& dof = actor_.dofs[i];
+      matter_.getMobilizedBody(dof.body).setOneQ(scratch, dof.coordinate, isLegDof_[i] ? neutral_[i] : pose[i]);
+    }
+    matter_.getSystem().realize(scratch, Stage::Velocity);  // actorCenterOfMass also reads velocities
+    const Vec3 com = actorCenterOfMass(matter_, actor_, scratch).position;
+    const Transform& X_GP = actor_.bodies[0].getBodyTransform(scratch);
+    return (~X_GP.R() * (com - X_GP.p()))[0];  // forward in the pelvis frame
+  };
+  const double neutral = comForward(neutral_);
+  for (const PoseKey& key : keys_) {
+    keyFromShift_.push_back(comForward(key.from) - neutral);
+    keyToShift_.push_back(comForward(key.to) - neutral);
+  }
+  poseShiftsReady_ = true;
+}
+
+double StandController::feedForwardLean(double now) const {
+  if (!poseShiftsReady_) return 0;
+  // Look ahead: the ankles need time to move the body, so the lean leads the pose.
+  const double time = now + parameters_.feedForwardLead;
+  for (std::size_t k = keys_.size(); k-- > 0;) {
+    if (keys_[k].blend.start > time) continue;
+    const double shift = keyFromShift_[k] + (keyToShift_[k] - keyFromShift_[k]) * keys_[k].blend.value(time);
+    return shift / comHeight_;  // rad: lean back (positive ankle pitch) by the pose's COM shift
+  }
+  return 0;
 }
 
 void StandController::upperBodyPose(double time, std::vector<ServoCommand>& commands) const {
@@ -177,13 +223,12 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
 
   // Hip strategy: pitch the pelvis (and the trunk with it) towards the fall, which pushes the
   // hips the other way, once the capture point nears the edge of the feet.
-  double pelvisPitchTarget = 0;
-  if (machine_.current() == kRecover) {
-    const double forward = balance.captureError[0];
-    const double excess = std::max(0.0, std::abs(forward) - parameters_.hipStrategyDeadband);
-    pelvisPitchTarget = std::clamp(std::copysign(parameters_.hipStrategyGain * excess, forward),
-                                   -parameters_.hipStrategyMaxPitch, parameters_.hipStrategyMaxPitch);
-  }
+  // A continuous function of the capture point (zero inside the deadband), so the servo
+  // torques never jump when the state machine changes state.
+  const double forward = balance.captureError[0];
+  const double excess = std::max(0.0, std::abs(forward) - parameters_.hipStrategyDeadband);
+  const double pelvisPitchTarget = std::clamp(std::copysign(parameters_.hipStrategyGain * excess, forward),
+                                              -parameters_.hipStrategyMaxPitch, parameters_.hipStrategyMaxPitch);
 
   const double mass = actor_.mass;
   const auto stance = [&](int dof, const char* kind) {
@@ -195,16 +240,32 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
   const auto u = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneU(state, actor_.dofs[dof].coordinate); };
 
-  for (const LegDofs& leg : legs_) {
+  // Share of the body weight on each foot, from where the COM lies between them; it bounds
+  // the ankle torque the foot can transmit before its heel or toe lifts (COP inside the foot).
+  const double weight = mass * kGravity;
+  double leftShare = 0.5;
+  {
+    const Vec3 left = headingFromWorld_ * actor_.bodies[footSegment_[0]].getBodyOriginLocation(state);
+    const Vec3 right = headingFromWorld_ * actor_.bodies[footSegment_[1]].getBodyOriginLocation(state);
+    const Vec3 com = headingFromWorld_ * actorCenterOfMass(matter_, actor_, state).position;
+    if (std::abs(left[1] - right[1]) > 1e-3) leftShare = std::clamp((com[1] - right[1]) / (left[1] - right[1]), 0.0, 1.0);
+  }
+
+  for (int side = 0; side < 2; ++side) {
+    const LegDofs& leg = legs_[side];
+    const double load = weight * (side == 0 ? leftShare : 1 - leftShare);
     // Ankle strategy: lean the whole body back over the feet in proportion to the COM error.
     const Vec2 ankleOffset = parameters_.ankleComGain * balance.error + parameters_.ankleComVelocityGain * balance.velocity +
                              parameters_.ankleComIntegralGain * comErrorIntegral_;
     if (leg.anklePitch >= 0) {
-      commands[leg.anklePitch].angle = neutral_[leg.anklePitch] + ankleOffset[0];
+      commands[leg.anklePitch].angle = neutral_[leg.anklePitch] + ankleOffset[0] + feedForwardLean(state.getTime());
       stance(leg.anklePitch, "ankle");
+      // Plantarflexion (positive) pushes the COP towards the ball of the foot.
+      commands[leg.anklePitch].maxTorque = parameters_.copMargin * load * footToe_;
+      commands[leg.anklePitch].minTorque = -parameters_.copMargin * load * footHeel_;
     }
     if (leg.ankleRoll >= 0) {
-      commands[leg.ankleRoll].angle = neutral_[leg.ankleRoll] + ankleOffset[1];
+      commands[leg.ankleRoll].angle = neutral_[leg.ankleRoll] - ankleOffset[1];
       stance(leg.ankleRoll, "ankle");
     }
     // Stance hips servo the pelvis's world orientation (pitch and roll), as the paper's
@@ -214,9 +275,12 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
       commands[leg.hipPitch].velocity = u(leg.hipPitch) + pelvisRate[1];
       stance(leg.hipPitch, "hip");
     }
+    // Hip roll: unlike pitch (where the long feet and the ankles hold the sway), the feet are
+    // narrow, so the hips keep their own stiffness against sideways sway of the legs and add
+    // the pelvis's world roll and the lateral COM error on top.
     if (leg.hipRoll >= 0) {
-      commands[leg.hipRoll].angle = q(leg.hipRoll) + pelvisTilt[1];
-      commands[leg.hipRoll].velocity = u(leg.hipRoll) + pelvisRate[0];
+      commands[leg.hipRoll].angle = neutral_[leg.hipRoll] + pelvisTilt[1] + ankleOffset[1];
+      commands[leg.hipRoll].velocity = pelvisRate[0];
       stance(leg.hipRoll, "hip");
     }
     stance(leg.hipYaw, "hip");
@@ -230,6 +294,7 @@ void StandController::update(const SimTK::State& state) {
   const double dt = std::max(0.0, time - lastUpdate_);
   lastUpdate_ = time;
   if (state.getSystemStage() < Stage::Velocity) return;
+  if (!poseShiftsReady_) computePoseComShifts();
   const Balance balance = measureBalance(state);
   comErrorIntegral_ += dt * balance.error;
   for (int k = 0; k < 2; ++k) comErrorIntegral_[k] = std::clamp(comErrorIntegral_[k], -kIntegralLimit, kIntegralLimit);

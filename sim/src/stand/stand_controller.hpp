@@ -29,6 +29,8 @@ struct StandParameters {
   double hipStrategyMaxPitch = 0.35; // rad
   double recoverSpeed = 0.08;        // m/s, COM speed that starts the recover state
   double recoverHold = 0.4;          // s, calm time before returning to balance
+  double copMargin = 0.8;            // fraction of the foot the centre of pressure may use
+  double feedForwardLead = 0.3;      // s, how far ahead of a pose the lean that balances it starts
   // Stance-leg servo gains per kg of body mass (the leg carries the body, not just the limb).
   std::map<std::string, std::pair<double, double>> stanceGainsPerKg;  // joint kind -> kp, kd
 };
@@ -57,12 +59,18 @@ class StandController : public ActorController {
   void upperBodyPose(double time, std::vector<ServoCommand>& commands) const;
   Balance measureBalance(const SimTK::State& state) const;
   std::vector<double> poseVector(const std::string& pose) const;
+  void computePoseComShifts();
+  double feedForwardLean(double time) const;
 
   const ActorModel& actor_;
   const SimTK::SimbodyMatterSubsystem& matter_;
   StandParameters parameters_;
   SimTK::Rotation headingFromWorld_;
   std::vector<PoseKey> keys_;
+  // Forward shift of the whole-body COM (m, heading frame) that each key's pose causes with the
+  // legs held, so the ankles can lean the body back before the feedback sees an error.
+  std::vector<double> keyFromShift_, keyToShift_;
+  bool poseShiftsReady_ = false;
   std::vector<double> neutral_;                // [dof] rad
   double comHeight_ = 1;                       // m, for the capture point
   double calmSince_ = 0;
@@ -71,6 +79,8 @@ class StandController : public ActorController {
   // DOF indices, -1 where the model lacks the DOF.
   struct LegDofs { int hipPitch, hipRoll, hipYaw, knee, anklePitch, ankleRoll, toe; };
   LegDofs legs_[2];
+  int footSegment_[2] = {-1, -1};
+  double footHeel_ = 0, footToe_ = 0;          // m, ankle to heel / ball contact, along the foot
   std::vector<bool> isLegDof_;
 };
 
