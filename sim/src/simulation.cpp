@@ -21,8 +21,10 @@ namespace {
 using namespace SimTK;
 
 // Controllers run at a fixed rate that is a whole multiple of the sample rate, so samples
-// fall on control ticks.
-constexpr double kMinControlRate = 1000;  // Hz
+// fall on control ticks. Each tick costs about two force evaluations (the controller update
+// and the fall check realize the interpolated state), so the rate is no higher than needed:
+// at 1 kHz the ticks doubled the stand shot's run time.
+constexpr double kMinControlRate = 240;  // Hz
 // A segment other than the feet that presses on the ground with more than this is a fall.
 constexpr double kFallContactForce = 5;   // N
 // The pelvis below this fraction of its standing height is a fall.
