@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -220,6 +221,9 @@ std::string simInputHash(const Shot& shot, const std::string& projectRoot) {
   Hasher hasher(projectRoot);
   hasher.add("format", "sim cache " + std::to_string(kSimCacheFormatVersion));
   hasher.add("tool", ATHLETICS_VERSION);
+  // The program itself: a rebuilt controller gives other motion from the same shot, so a
+  // cache made by another build is stale. (Linux: the running executable.)
+  if (std::filesystem::exists("/proc/self/exe")) hasher.add("program", sha256FileHex("/proc/self/exe"));
   hasher.add("shot", simInputsCanonical(shot));
   std::set<std::string> models, behaviours;
   for (const Actor& actor : shot.actors) {
@@ -227,8 +231,8 @@ std::string simInputHash(const Shot& shot, const std::string& projectRoot) {
     behaviours.insert(actor.behaviour);
   }
   for (const std::string& model : models) {
-    const sim::ModelDescription description = sim::loadModelDescription(projectRoot + "/assets/models/" + model + "/model.yaml");
-    for (const std::string& file : description.sourceFiles) hasher.addFile(file);
+    for (const std::string& file : sim::modelSourceFiles(projectRoot + "/assets/models/" + model + "/model.yaml"))
+      hasher.addFile(file);
   }
   for (const std::string& behaviour : behaviours)
     for (const std::string& file : sim::behaviourDataFiles(behaviour, projectRoot)) hasher.addFile(file);

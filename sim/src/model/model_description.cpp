@@ -112,16 +112,33 @@ int ModelDescription::dofCount() const {
   return count;
 }
 
-ModelDescription loadModelDescription(const std::string& modelYamlPath) {
-  namespace fs = std::filesystem;
-  const Reader reader{modelYamlPath};
-  if (!fs::exists(modelYamlPath)) throw InputError({modelYamlPath, 0, 0}, "", "model description not found");
-  YAML::Node root;
+namespace {
+YAML::Node loadModelYaml(const std::string& modelYamlPath) {
+  if (!std::filesystem::exists(modelYamlPath)) throw InputError({modelYamlPath, 0, 0}, "", "model description not found");
   try {
-    root = YAML::LoadFile(modelYamlPath);
+    return YAML::LoadFile(modelYamlPath);
   } catch (const YAML::Exception& error) {
     throw InputError({modelYamlPath, error.mark.line + 1, error.mark.column + 1}, "", error.msg);
   }
+}
+}  // namespace
+
+std::vector<std::string> modelSourceFiles(const std::string& modelYamlPath) {
+  namespace fs = std::filesystem;
+  const Reader reader{modelYamlPath};
+  const YAML::Node root = loadModelYaml(modelYamlPath);
+  const fs::path file = fs::absolute(modelYamlPath);
+  std::vector<std::string> files{file.string()};
+  const YAML::Node segments = reader.require(root, "segments", "");
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    files.push_back((file.parent_path() / reader.text(segments[i], "mesh", "segments[" + std::to_string(i) + "]")).lexically_normal().string());
+  return files;
+}
+
+ModelDescription loadModelDescription(const std::string& modelYamlPath) {
+  namespace fs = std::filesystem;
+  const Reader reader{modelYamlPath};
+  const YAML::Node root = loadModelYaml(modelYamlPath);
   ModelDescription model;
   model.file = fs::absolute(modelYamlPath).string();
   model.sourceFiles.push_back(model.file);

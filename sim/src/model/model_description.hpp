@@ -57,6 +57,10 @@ struct ModelDescription {
   int dofCount() const;
 };
 
+// The files a model consists of (model.yaml, then each segment's mesh), read without loading
+// the meshes: what the sim stage hashes. Throws InputError if model.yaml is unreadable.
+std::vector<std::string> modelSourceFiles(const std::string& modelYamlPath);
+
 // Loads model.yaml and every mesh it names; computes each segment's mass properties.
 // Throws InputError (file:line:col) on anything malformed.
 ModelDescription loadModelDescription(const std::string& modelYamlPath);

@@ -205,6 +205,7 @@ StandController::Balance StandController::measureBalance(const SimTK::State& sta
   balance.captureError = balance.error + timeConstant * balance.velocity;
   const Vec3 capture = com.position + timeConstant * Vec3(com.velocity[0], com.velocity[1], 0);
   balance.margin = support.signedDistance(Vec2(capture[0], capture[1]));
+  balance.comInHeading = headingFromWorld_ * com.position;
   return balance;
 }
 
@@ -247,7 +248,7 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   {
     const Vec3 left = headingFromWorld_ * actor_.bodies[footSegment_[0]].getBodyOriginLocation(state);
     const Vec3 right = headingFromWorld_ * actor_.bodies[footSegment_[1]].getBodyOriginLocation(state);
-    const Vec3 com = headingFromWorld_ * actorCenterOfMass(matter_, actor_, state).position;
+    const Vec3& com = balance.comInHeading;
     if (std::abs(left[1] - right[1]) > 1e-3) leftShare = std::clamp((com[1] - right[1]) / (left[1] - right[1]), 0.0, 1.0);
   }
 

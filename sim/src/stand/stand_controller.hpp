@@ -54,6 +54,7 @@ class StandController : public ActorController {
     SimTK::Vec2 velocity;          // m/s, heading frame
     SimTK::Vec2 captureError;      // m, capture point − target
     double margin = 0;             // m, capture point's distance inside the support polygon
+    SimTK::Vec3 comInHeading;      // m, COM position in the heading frame
   };
 
   void upperBodyPose(double time, std::vector<ServoCommand>& commands) const;
