@@ -492,6 +492,10 @@ const std::vector<BehaviourSpec>& behaviourTable() {
       {"stand",
        {{"pose", ParameterSpec::Kind::kName, {},
          [](Assets& assets) { return assets.poses("stand"); }}}},
+      // The paper's runner: 2.5–5 m/s (its stated range), facing direction about +Z.
+      {"run",
+       {{"speed", ParameterSpec::Kind::kNumber, Range::between(2.5, 5, "m/s"), {}},
+        {"heading", ParameterSpec::Kind::kAngle, Range::between(-360, 360, "deg"), {}}}},
   };
   return table;
 }
@@ -613,12 +617,13 @@ struct Loader {
     }
     actor.behaviour = m.require("behaviour").choice(behaviourNames(), "behaviour");
     if (auto start = m.get("start")) {
-      const Map s = start->map({"position", "heading"});
+      const Map s = start->map({"position", "heading", "speed"});
       if (auto v = s.get("position")) {
         const auto p = v->numbers(2, 3, Range::any("m"));
         actor.startPosition = {p[0], p[1], p.size() > 2 ? p[2] : 0.0};
       }
       if (auto v = s.get("heading")) actor.startHeadingRad = v->angleRad(Range::between(-360, 360, "deg"));
+      if (auto v = s.get("speed")) actor.startSpeed = v->number(Range::between(0, 5, "m/s"));
     }
     if (auto v = m.get("allow_fall")) actor.allowFall = v->boolean();
     if (auto choreography = m.get("choreography")) {
@@ -806,7 +811,9 @@ std::string simInputsCanonical(const Shot& shot) {
   for (const Actor& actor : shot.actors) {
     out << "actor " << quoted(actor.name) << " model " << quoted(actor.model) << " behaviour "
         << quoted(actor.behaviour) << " start " << exact(actor.startPosition) << " heading "
-        << exact(actor.startHeadingRad) << " allow_fall " << (actor.allowFall ? 1 : 0) << "\n";
+        << exact(actor.startHeadingRad) << " allow_fall " << (actor.allowFall ? 1 : 0);
+    if (actor.startSpeed != 0) out << " speed " << exact(actor.startSpeed);  // absent: old hashes unchanged
+    out << "\n";
     for (const ChoreographyKey& key : actor.choreography) {
       out << "  key " << exact(key.time) << " ramp " << exact(key.ramp);
       for (const auto& [name, value] : key.numbers) out << " " << name << " " << exact(value);  // std::map: sorted

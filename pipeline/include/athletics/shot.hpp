@@ -48,6 +48,7 @@ struct Actor {
   std::string behaviour;         // "stand" (more behaviours come with their issues)
   Vec3 startPosition{0, 0, 0};   // metres; the pelvis's ground projection at t = 0 (z ignored)
   double startHeadingRad = 0;    // facing direction about world Z, 0 = +X
+  double startSpeed = 0;         // m/s along the heading at t = 0 (run: start already running)
   bool allowFall = false;        // if false a fall stops the sim stage with an error
   std::vector<ChoreographyKey> choreography;  // sorted by time
 };

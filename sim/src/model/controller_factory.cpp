@@ -1,6 +1,7 @@
 #include "model/controller_factory.hpp"
 
 #include "athletics/errors.hpp"
+#include "run/run_controller.hpp"
 #include "stand/stand_controller.hpp"
 
 namespace athletics::sim {
@@ -10,6 +11,8 @@ std::unique_ptr<ActorController> makeController(const ActorModel& actor, const S
   const std::string& behaviour = actor.actor->behaviour;
   if (behaviour == "stand")
     return std::make_unique<StandController>(actor, matter, loadStandParameters(behaviourDataFiles(behaviour, projectRoot)[0]));
+  if (behaviour == "run")
+    return std::make_unique<RunController>(actor, matter, loadRunParameters(behaviourDataFiles(behaviour, projectRoot)[0]));
   // loadShot already rejects unknown behaviours; reaching here is a bug, not bad input.
   throw RunError("actor '" + actor.actor->name + "': no controller for behaviour '" + behaviour + "'");
 }

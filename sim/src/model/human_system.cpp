@@ -236,6 +236,8 @@ State ShotSystem::makeInitialState() {
     }
     actor.bodies[0].setQToFitTransform(
         state, Transform(heading, start + heading * Vec3(0, 0, pelvisOrigin[2]) - Vec3(0, 0, lowest)));
+    // A shot may start its athlete already moving (the runner's estimated initial conditions).
+    if (shotActor.startSpeed != 0) actor.bodies[0].setUToFitLinearVelocity(state, heading * Vec3(shotActor.startSpeed, 0, 0));
   }
   system_.realize(state, Stage::Position);
   for (ActorModel& actor : actors_) actor.controller->update(state);

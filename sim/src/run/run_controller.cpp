@@ -1,0 +1,489 @@
+#include "run/run_controller.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "athletics/errors.hpp"
+
+namespace athletics::sim {
+
+using namespace SimTK;
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180;
+constexpr double kGravity = 9.80665;
+
+// Pitch (about the heading frame's y), roll (about x) and yaw (about z) of a body, rad.
+Vec3 attitude(const Rotation& R_HB) {
+  const Mat33& R = R_HB.asMat33();
+  return Vec3(std::atan2(R(0, 2), R(2, 2)), std::atan2(R(2, 1), R(2, 2)), std::atan2(R(1, 0), R(0, 0)));
+}
+
+double wrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
+
+}  // namespace
+
+RunParameters loadRunParameters(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError({path, 0, 0}, "", "cannot read the run behaviour's data file");
+  } catch (const YAML::Exception& error) {
+    throw InputError({path, error.mark.line + 1, error.mark.column + 1}, "", error.msg);
+  }
+  RunParameters p;
+  struct Field { const char* key; double* value; bool angle; };
+  const std::vector<Field> fields = {
+      {"speed_gain", &p.speedGain, false},
+      {"leg_length_touchdown", &p.legLengthTouchdown, false},
+      {"lateral_offset", &p.lateralOffset, false},
+      {"ground_speed_match", &p.groundSpeedMatch, false},
+      {"foot_pitch_touchdown_deg", &p.footPitchTouchdown, true},
+      {"stance_duration_initial", &p.stanceDurationInitial, false},
+      {"toe_contact_fraction", &p.toeContactFraction, false},
+      {"knee_touchdown_deg", &p.kneeTouchdown, true},
+      {"knee_start_compression_deg", &p.kneeStartCompression, true},
+      {"knee_stance_kp", &p.kneeStanceKp, false},
+      {"knee_stance_kd", &p.kneeStanceKd, false},
+      {"hip_stance_kp", &p.hipStanceKp, false},
+      {"hip_stance_kd", &p.hipStanceKd, false},
+      {"hip_yaw_stance_kp", &p.hipYawStanceKp, false},
+      {"hip_yaw_stance_kd", &p.hipYawStanceKd, false},
+      {"ankle_stance_kp", &p.ankleStanceKp, false},
+      {"ankle_stance_kd", &p.ankleStanceKd, false},
+      {"ankle_thrust_deg", &p.ankleThrust, true},
+      {"ankle_thrust_kp", &p.ankleThrustKp, false},
+      {"ankle_thrust_kd", &p.ankleThrustKd, false},
+      {"knee_thrust_deg", &p.kneeThrust, true},
+      {"toe_kp", &p.toeKp, false},
+      {"toe_kd", &p.toeKd, false},
+      {"body_pitch_deg", &p.bodyPitch, true},
+      {"roll_gain", &p.rollGain, false},
+      {"swing_hip_kp", &p.swingHipKp, false},
+      {"swing_hip_kd", &p.swingHipKd, false},
+      {"swing_knee_kp", &p.swingKneeKp, false},
+      {"swing_knee_kd", &p.swingKneeKd, false},
+      {"swing_ankle_kp", &p.swingAnkleKp, false},
+      {"swing_ankle_kd", &p.swingAnkleKd, false},
+      {"idle_knee_deg", &p.idleKnee, true},
+      {"idle_ankle_deg", &p.idleAnkle, true},
+      {"idle_hip_max_deg", &p.idleHipMax, true},
+      {"arm_scale", &p.armScale, false},
+      {"arm_offset_deg", &p.armOffset, true},
+      {"elbow_deg", &p.elbow, true},
+      {"elbow_swing", &p.elbowSwing, false},
+      {"shoulder_roll_deg", &p.shoulderRoll, true},
+      {"waist_pitch_deg", &p.waistPitch, true},
+      {"trunk_kp_scale", &p.trunkKpScale, false},
+      {"set_point_bandwidth", &p.setPointBandwidth, false},
+      {"gain_blend_time", &p.gainBlendTime, false},
+      {"contact_force", &p.contactForce, false},
+      {"liftoff_force", &p.liftoffForce, false},
+      {"unload_force", &p.unloadForce, false},
+      {"loading_time", &p.loadingTime, false},
+  };
+  const YAML::Node run = root["run"];
+  if (!run || !run.IsMap()) throw InputError({path, 0, 0}, "run", "missing the run constants");
+  for (const auto& entry : run) {
+    const std::string key = entry.first.as<std::string>();
+    const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field& f) { return key == f.key; });
+    if (field == fields.end())
+      throw InputError({path, entry.first.Mark().line + 1, entry.first.Mark().column + 1}, "run." + key, "unknown constant");
+  }
+  for (const Field& field : fields) {
+    const YAML::Node value = run[field.key];
+    if (!value) throw InputError({path, run.Mark().line + 1, run.Mark().column + 1}, "run", std::string("missing '") + field.key + "'");
+    try {
+      *field.value = value.as<double>() * (field.angle ? kDegToRad : 1.0);
+    } catch (const YAML::BadConversion&) {
+      throw InputError({path, value.Mark().line + 1, value.Mark().column + 1}, std::string("run.") + field.key, "expected a number");
+    }
+  }
+  return p;
+}
+
+Vec2 footPlacement(double ts, const Vec2& velocity, const Vec2& desired, double heading, double footLength, double k) {
+  return Vec2(0.5 * (ts * velocity[0] - std::cos(heading) * footLength) + k * (velocity[0] - desired[0]),   // (2)
+              0.5 * (ts * velocity[1] - std::sin(heading) * footLength) + k * (velocity[1] - desired[1]));  // (3)
+}
+
+void RunController::Filtered::step(double target, double t, double omega) {
+  // Advance to t along the current segment, then choose the acceleration of a critically
+  // damped follower for the next segment (held constant until the next step).
+  value = at(t);
+  rate = rateAt(t);
+  since = t;
+  acceleration = omega * omega * (target - value) - 2 * omega * rate;
+}
+
+RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsystem& matter, RunParameters parameters)
+    : ActorController({"flight", "loading", "heel", "heel_toe", "toe", "unloading"}, kHeelToe),
+      actor_(actor),
+      matter_(matter),
+      p_(std::move(parameters)) {
+  const char* sides[2] = {"l", "r"};
+  for (int s = 0; s < 2; ++s) {
+    const std::string side = sides[s];
+    legs_[s] = {actor.dofIndex("hip_" + side + "_pitch"), actor.dofIndex("hip_" + side + "_roll"),
+                actor.dofIndex("hip_" + side + "_yaw"),   actor.dofIndex("knee_" + side + "_pitch"),
+                actor.dofIndex("ankle_" + side + "_pitch"), actor.dofIndex("toe_" + side + "_pitch")};
+    shoulder_[s][0] = actor.dofIndex("shoulder_" + side + "_pitch");
+    shoulder_[s][1] = actor.dofIndex("shoulder_" + side + "_roll");
+    shoulder_[s][2] = actor.dofIndex("shoulder_" + side + "_yaw");
+    elbow_[s] = actor.dofIndex("elbow_" + side + "_pitch");
+    wrist_[s][0] = actor.dofIndex("wrist_" + side + "_pitch");
+    wrist_[s][1] = actor.dofIndex("wrist_" + side + "_roll");
+    footSegment_[s] = actor.description.segmentIndex("foot_" + side);
+    toesSegment_[s] = actor.description.segmentIndex("toes_" + side);
+    if (legs_[s].hipPitch < 0 || legs_[s].knee < 0 || legs_[s].ankle < 0 || footSegment_[s] < 0)
+      throw RunError("actor '" + actor.actor->name + "': the run behaviour needs hips, knees, ankles and feet");
+  }
+  const char* axes[3] = {"roll", "pitch", "yaw"};
+  for (int k = 0; k < 3; ++k) {
+    waist_[k] = actor.dofIndex(std::string("waist_") + axes[k]);
+    neck_[k] = actor.dofIndex(std::string("neck_") + axes[k]);
+  }
+
+  // Leg geometry from the reference pose (model frame).
+  const auto jointPosition = [&](const std::string& segment) { return actor.bodyOriginInModel[actor.description.segmentIndex(segment)]; };
+  const Vec3 hip = jointPosition("thigh_l"), knee = jointPosition("shank_l"), ankle = jointPosition("foot_l");
+  thigh_ = (hip - knee).norm();
+  shank_ = (knee - ankle).norm();
+  ankleHeight_ = ankle[2];
+  double heel = 0, ball = 0;
+  for (std::size_t c = 0; c < actor.contacts.size(); ++c) {
+    const ContactHandle& contact = actor.contacts[c];
+    for (int s = 0; s < 2; ++s) {
+      if (contact.segment != footSegment_[s] && contact.segment != toesSegment_[s]) continue;
+      const bool isHeel = contact.name.find("heel") != std::string::npos;
+      (isHeel ? heelContacts_[s] : ballContacts_[s]).push_back(static_cast<int>(c));
+    }
+  }
+  for (const ContactSphere& sphere : actor.description.contacts) {
+    if (sphere.segment != footSegment_[0]) continue;
+    const double x = sphere.center[0] - ankle[0];
+    if (sphere.name.find("heel") != std::string::npos) heel = std::max(heel, -x);
+    if (sphere.name.find("ball") != std::string::npos) ball = std::max(ball, x);
+  }
+  heelBehindAnkle_ = heel;
+  footLength_ = heel + ball;
+  stanceEstimate_ = p_.stanceDurationInitial;
+
+  // The ground contact forces come from the system's compliant contact subsystem.
+  const System& system = matter.getSystem();
+  for (int i = 0; i < system.getNumSubsystems(); ++i) {
+    const Subsystem& subsystem = system.getSubsystem(SubsystemIndex(i));
+    if (subsystem.getName() == "CompliantContactSubsystem")
+      contact_ = &static_cast<const CompliantContactSubsystem&>(subsystem);  // a handle: no data of its own
+  }
+
+  // Start pose: mid-stance on the left (active) leg, the bottom of the bounce where the
+  // vertical velocity is zero: the leg under the hip, knee bent, foot flat; the right (idle)
+  // leg tucked under the body, swinging forward. The shot starts the body moving (start.speed).
+  const std::size_t n = actor.dofs.size();
+  angle_.resize(n);
+  kp_.resize(n);
+  kd_.resize(n);
+  target_.assign(n, 0);
+  targetKp_.assign(n, 0);
+  targetKd_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    targetKp_[i] = actor.dofs[i].description->kp;
+    targetKd_[i] = actor.dofs[i].description->kd;
+  }
+  const double kneeMid = p_.kneeTouchdown + p_.kneeStartCompression;
+  target_[legs_[0].hipPitch] = -kneeMid / 2 - p_.bodyPitch;
+  target_[legs_[0].knee] = kneeMid;
+  target_[legs_[0].ankle] = -kneeMid / 2;
+  target_[legs_[1].hipPitch] = -0.2;
+  target_[legs_[1].knee] = p_.idleKnee;
+  target_[legs_[1].ankle] = p_.idleAnkle;
+  kneeRest_ = p_.kneeTouchdown;
+  touchdownTime_ = -0.5 * stanceEstimate_;
+  alphaLo_[0] = 0.4;
+  betaLo_[0] = -0.45;
+  stanceWeight_[0] = {0, 0, 1, 1};
+  stanceWeight_[1] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    angle_[i].reset(target_[i], 0);
+    kp_[i].reset(targetKp_[i], 0);
+    kd_[i].reset(targetKd_[i], 0);
+  }
+}
+
+double RunController::desiredSpeed(double t) const {
+  double speed = actor_.actor->startSpeed > 0 ? actor_.actor->startSpeed : 3.0;
+  for (const ChoreographyKey& key : actor_.actor->choreography) {
+    const auto v = key.numbers.find("speed");
+    if (v == key.numbers.end() || key.time > t) continue;
+    speed = SmoothTransition{key.time, key.ramp, speed, v->second}.value(t);
+  }
+  return speed;
+}
+
+double RunController::desiredHeading(double t) const {
+  double heading = actor_.actor->startHeadingRad;
+  for (const ChoreographyKey& key : actor_.actor->choreography) {
+    const auto v = key.numbers.find("heading");
+    if (v == key.numbers.end() || key.time > t) continue;
+    heading = SmoothTransition{key.time, key.ramp, heading, v->second}.value(t);
+  }
+  return heading;
+}
+
+RunController::Foot RunController::measureFoot(const SimTK::State& state, int leg) const {
+  Foot foot;
+  const auto touching = [&](int c) {
+    const ContactHandle& contact = actor_.contacts[c];
+    const Vec3 center = actor_.bodies[contact.segment].findStationLocationInGround(state, contact.centerInBody);
+    return center[2] - contact.radius < 1e-3 || sphereForce_[c][2] > 1;
+  };
+  for (int c : heelContacts_[leg]) {
+    foot.force += sphereForce_[c][2];
+    foot.heel = foot.heel || touching(c);
+  }
+  for (int c : ballContacts_[leg]) {
+    foot.force += sphereForce_[c][2];
+    foot.ball = foot.ball || touching(c);
+  }
+  foot.any = foot.heel || foot.ball;
+  return foot;
+}
+
+void RunController::command(const SimTK::State& state, std::vector<ServoCommand>& commands) const {
+  const std::size_t n = actor_.dofs.size();
+  commands.resize(n);
+  const double t = state.getTime();
+  for (std::size_t i = 0; i < n; ++i)
+    commands[i] = {angle_[i].at(t), angle_[i].rateAt(t), std::max(0.0, kp_[i].at(t)), std::max(0.0, kd_[i].at(t))};
+  if (state.getSystemStage() < Stage::Velocity) return;  // initial pose only
+
+  // Stance: the hip servos the body's attitude (pitch slightly forward, roll, yaw to the
+  // desired heading), blended in over the first moments of stance.
+  const Rotation headingFromWorld(-desiredHeading(t), ZAxis);
+  const MobilizedBody& pelvis = actor_.bodies[0];
+  const Vec3 tilt = attitude(headingFromWorld * pelvis.getBodyRotation(state));
+  const Vec3 rate = headingFromWorld * pelvis.getBodyAngularVelocity(state);
+  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
+  const auto u = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneU(state, actor_.dofs[dof].coordinate); };
+  for (int s = 0; s < 2; ++s) {
+    const double w = stanceWeight_[s].value(t);
+    if (w <= 0) continue;
+    const LegDofs& leg = legs_[s];
+    const auto blend = [&](int dof, double angle, double velocity) {
+      if (dof < 0) return;
+      commands[dof].angle = (1 - w) * commands[dof].angle + w * angle;
+      commands[dof].velocity = (1 - w) * commands[dof].velocity + w * velocity;
+    };
+    blend(leg.hipPitch, q(leg.hipPitch) + (tilt[0] - p_.bodyPitch), u(leg.hipPitch) + rate[1]);
+    blend(leg.hipRoll, q(leg.hipRoll) + tilt[1], u(leg.hipRoll) + rate[0]);
+    blend(leg.hipYaw, q(leg.hipYaw) - wrapAngle(tilt[2]), u(leg.hipYaw) - rate[2]);
+  }
+}
+
+void RunController::computeTargets(const SimTK::State& state) {
+  const double t = state.getTime();
+  const double mass = actor_.mass;
+  const double heading = desiredHeading(t);
+  const Rotation headingFromWorld(-heading, ZAxis);
+  const CenterOfMass com = actorCenterOfMass(matter_, actor_, state);
+  const Vec3 velocity = headingFromWorld * com.velocity;
+  const Rotation R_HP = headingFromWorld * actor_.bodies[0].getBodyRotation(state);
+  const double pelvisPitch = attitude(R_HP)[0];
+  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
+  const auto setGains = [&](int dof, double kpPerKg, double kdPerKg) {
+    if (dof < 0) return;
+    targetKp_[dof] = kpPerKg * mass;
+    targetKd_[dof] = kdPerKg * mass;
+  };
+
+  const int a = active_, idle = 1 - active_;
+  const double side[2] = {1, -1};  // +y is the left
+  const LegDofs& A = legs_[a];
+  const LegDofs& I = legs_[idle];
+  const int st = machine_.current();
+
+  if (st == kFlight) {
+    // Equations 2–3 in the heading frame (θ = 0 there), then the leg length at touchdown gives
+    // z_hh and the leg's inverse kinematics the hip and knee.
+    Vec2 hh = footPlacement(stanceEstimate_, Vec2(velocity[0], velocity[1]), Vec2(desiredSpeed(t), 0), 0, footLength_,
+                            p_.speedGain);
+    // Ground speed matching: reach further forward early in flight, back just before touchdown.
+    const double height = com.position[2] - comTouchdownHeight_;
+    const double vz = velocity[2];
+    const double toTouchdown = (vz + std::sqrt(std::max(0.0, vz * vz + 2 * kGravity * height))) / kGravity;
+    hh[0] += p_.groundSpeedMatch * std::clamp(toTouchdown / 0.1, 0.0, 1.0);
+    hh[1] -= side[a] * p_.lateralOffset;
+    const Vec3 ankleH(hh[0] + heelBehindAnkle_, hh[1], 0);
+    const double L = p_.legLengthTouchdown;
+    const double z = std::sqrt(std::max(0.01 * L * L, L * L - ankleH[0] * ankleH[0] - ankleH[1] * ankleH[1]));
+    // In the pelvis frame of the desired attitude, not the actual one: tying the swing leg to
+    // the actual pitch feeds back positively in flight (the leg flexes as the body pitches
+    // forward, which pitches the body further forward).
+    const Rotation R_HPd(p_.bodyPitch, YAxis);
+    const Vec3 legP = ~R_HPd * Vec3(ankleH[0], ankleH[1], -z);  // hip to ankle, pelvis frame
+    const Vec3 d = legP / legP.norm();
+    const TwoLinkSolution ik = solveTwoLink(thigh_, shank_, legP.norm());
+    target_[A.hipPitch] = std::atan2(-d[0], -d[2]) - ik.upperOffset;
+    if (A.hipRoll >= 0) target_[A.hipRoll] = std::asin(std::clamp(d[1], -1.0, 1.0));
+    if (A.hipYaw >= 0) target_[A.hipYaw] = 0;
+    target_[A.knee] = ik.middleFlexion;
+    // The toes must not land with the heel: the foot pitched up by footPitchTouchdown.
+    target_[A.ankle] = p_.footPitchTouchdown - (p_.bodyPitch + target_[A.hipPitch] + target_[A.knee]);
+    if (A.toe >= 0) target_[A.toe] = 0;
+    setGains(A.hipPitch, p_.swingHipKp, p_.swingHipKd);
+    setGains(A.hipRoll, p_.swingHipKp, p_.swingHipKd);
+    setGains(A.hipYaw, p_.swingHipKp * 0.2, p_.swingHipKd * 0.2);
+    setGains(A.knee, p_.swingKneeKp, p_.swingKneeKd);
+    setGains(A.ankle, p_.swingAnkleKp, p_.swingAnkleKd);
+    setGains(A.toe, p_.toeKp * 0.2, p_.toeKd * 0.2);
+  } else {
+    // Stance: the hip's set point follows the joint (the attitude servo in command() takes
+    // over); the knee a spring; the ankle compliant until toe contact, then thrust.
+    for (int dof : {A.hipPitch, A.hipRoll, A.hipYaw})
+      if (dof >= 0) target_[dof] = q(dof);
+    setGains(A.hipPitch, p_.hipStanceKp, p_.hipStanceKd);
+    setGains(A.hipRoll, p_.hipStanceKp, p_.hipStanceKd);
+    setGains(A.hipYaw, p_.hipYawStanceKp, p_.hipYawStanceKd);
+    setGains(A.knee, p_.kneeStanceKp, p_.kneeStanceKd);
+    if (st == kToe || st == kUnloading) {
+      target_[A.knee] = p_.kneeThrust;
+      target_[A.ankle] = p_.ankleThrust;
+      setGains(A.ankle, p_.ankleThrustKp, p_.ankleThrustKd);
+    } else {
+      target_[A.knee] = kneeRest_;
+      target_[A.ankle] = -(pelvisPitch + q(A.hipPitch) + q(A.knee));  // foot flat
+      setGains(A.ankle, p_.ankleStanceKp, p_.ankleStanceKd);
+    }
+    if (A.toe >= 0) target_[A.toe] = 0;
+    setGains(A.toe, p_.toeKp, p_.toeKd);
+  }
+
+  // Idle leg (equations 4–5): its hip mirrors the active hip's motion since liftoff; the leg
+  // is shortened (knee bent) so the toe does not stub.
+  const double beta = target_[A.hipPitch];
+  target_[I.hipPitch] = std::max(p_.idleHipMax, alphaLo_[0] - (beta - betaLo_[0]));                      // (4)
+  if (I.hipRoll >= 0) target_[I.hipRoll] = side[idle] * 0.03;  // (5) held: mirroring roll would cross the legs
+  if (I.hipYaw >= 0) target_[I.hipYaw] = 0;
+  target_[I.knee] = p_.idleKnee;
+  target_[I.ankle] = p_.idleAnkle;
+  if (I.toe >= 0) target_[I.toe] = 0;
+  setGains(I.hipPitch, p_.swingHipKp, p_.swingHipKd);
+  setGains(I.hipRoll, p_.swingHipKp, p_.swingHipKd);
+  setGains(I.hipYaw, p_.swingHipKp * 0.2, p_.swingHipKd * 0.2);
+  setGains(I.knee, p_.swingKneeKp, p_.swingKneeKd);
+  setGains(I.ankle, p_.swingAnkleKp, p_.swingAnkleKd);
+  setGains(I.toe, p_.toeKp * 0.2, p_.toeKd * 0.2);
+
+  // Arms (equation 6): each shoulder swings with the opposite hip; elbows with the shoulder.
+  for (int s = 0; s < 2; ++s) {
+    const double opposite = q(legs_[1 - s].hipPitch);
+    const double gamma = p_.armScale * opposite + p_.armOffset;  // (6)
+    if (shoulder_[s][0] >= 0) target_[shoulder_[s][0]] = gamma;
+    if (shoulder_[s][1] >= 0) target_[shoulder_[s][1]] = side[s] * p_.shoulderRoll;
+    if (elbow_[s] >= 0) target_[elbow_[s]] = p_.elbow + p_.elbowSwing * (gamma - p_.armOffset);
+  }
+  if (waist_[1] >= 0) target_[waist_[1]] = p_.waistPitch;
+  if (neck_[1] >= 0) target_[neck_[1]] = -(p_.bodyPitch + p_.waistPitch);
+  for (int k = 0; k < 3; ++k)
+    if (waist_[k] >= 0) {
+      targetKp_[waist_[k]] = actor_.dofs[waist_[k]].description->kp * p_.trunkKpScale;
+      targetKd_[waist_[k]] = actor_.dofs[waist_[k]].description->kd * p_.trunkKpScale;
+    }
+}
+
+void RunController::update(const SimTK::State& state) {
+  const double t = state.getTime();
+  lastUpdate_ = t;
+  if (state.getSystemStage() < Stage::Velocity) return;
+
+  // Ground forces on the feet (Stage::Dynamics; realizing a const state fills its cache).
+  sphereForce_.assign(actor_.contacts.size(), Vec3(0));
+  if (contact_) {
+    matter_.getSystem().realize(state, Stage::Dynamics);
+    const ContactSnapshot& snapshot = contact_->getContactTrackerSubsystem().getActiveContacts(state);
+    for (int i = 0; i < contact_->getNumContactForces(state); ++i) {
+      const ContactForce& force = contact_->getContactForce(state, i);
+      const Contact& contact = snapshot.getContactById(force.getContactId());
+      for (std::size_t k = 0; k < actor_.contacts.size(); ++k) {
+        if (contact.getSurface2() == actor_.contacts[k].surface) sphereForce_[k] += force.getForceOnSurface2()[1];
+        if (contact.getSurface1() == actor_.contacts[k].surface) sphereForce_[k] -= force.getForceOnSurface2()[1];
+      }
+    }
+  }
+
+  // Figure 3, for the active leg.
+  const Foot foot = measureFoot(state, active_);
+  const double sinceTouchdown = t - touchdownTime_;
+  const double timeInState = machine_.timeInState(t);
+  const CenterOfMass com = actorCenterOfMass(matter_, actor_, state);
+  switch (machine_.current()) {
+    case kFlight:
+      if (foot.force > p_.contactForce) {
+        touchdownTime_ = t;
+        comTouchdownHeight_ = com.position[2];
+        // The knee is a spring whose rest angle is the touchdown angle: it stores the energy
+        // of the landing rather than adding or removing it.
+        kneeRest_ = matter_.getMobilizedBody(actor_.dofs[legs_[active_].knee].body).getOneQ(state, actor_.dofs[legs_[active_].knee].coordinate);
+        machine_.transition(kLoading, t);
+      }
+      break;
+    case kLoading:
+      if (foot.force < p_.liftoffForce && !foot.any) {
+        machine_.transition(kFlight, t);
+      } else if (timeInState >= p_.loadingTime) {
+        machine_.transition(foot.ball ? kHeelToe : kHeel, t);
+      }
+      break;
+    case kHeel:
+      if (foot.ball) machine_.transition(kHeelToe, t);
+      else if (sinceTouchdown >= p_.toeContactFraction * stanceEstimate_) machine_.transition(kToe, t);
+      break;
+    case kHeelToe:
+      if (sinceTouchdown >= p_.toeContactFraction * stanceEstimate_) machine_.transition(kToe, t);
+      break;
+    case kToe:
+      if (foot.force < p_.unloadForce) machine_.transition(kUnloading, t);
+      break;
+    case kUnloading:
+      if (foot.force > 2 * p_.unloadForce) {
+        machine_.transition(kToe, t);
+      } else if (timeInState >= p_.loadingTime && foot.force < p_.liftoffForce) {
+        // Liftoff: the legs swap roles; the stance just ended is the next estimate of t_s.
+        const double stance = t - touchdownTime_;
+        stanceDurations_.push_back(stance);
+        stanceEstimate_ = std::clamp(stance, 0.5 * p_.stanceDurationInitial, 2 * p_.stanceDurationInitial);
+        liftoffTime_ = t;
+        const int leaving = active_;
+        active_ = 1 - active_;
+        alphaLo_[0] = angle_[legs_[leaving].hipPitch].at(t);
+        betaLo_[0] = angle_[legs_[active_].hipPitch].at(t);
+        machine_.transition(kFlight, t);
+      }
+      break;
+  }
+
+  // Stance/swing law blend per leg.
+  for (int s = 0; s < 2; ++s) {
+    const bool stance = s == active_ && machine_.current() != kFlight;
+    const double goal = stance ? 1.0 : 0.0;
+    if (stanceWeight_[s].to != goal) {
+      const double now = stanceWeight_[s].value(t);
+      stanceWeight_[s] = {t, p_.gainBlendTime * std::abs(goal - now), now, goal};
+    }
+  }
+
+  computeTargets(state);
+  for (std::size_t i = 0; i < angle_.size(); ++i) {
+    angle_[i].step(target_[i], t, p_.setPointBandwidth);
+    kp_[i].step(targetKp_[i], t, 1 / p_.gainBlendTime);
+    kd_[i].step(targetKd_[i], t, 1 / p_.gainBlendTime);
+  }
+}
+
+}  // namespace athletics::sim

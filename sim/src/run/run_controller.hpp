@@ -1,0 +1,128 @@
+// The runner of the paper's "Running" section (Hodgins et al. 1995): the state machine of
+// Figure 3 (flight, loading, heel contact, heel and toe contact, toe contact, unloading),
+// computed for the active leg, with the active and idle legs swapping roles at liftoff; foot
+// placement by equations 2–3, the idle leg mirroring the active one by equations 4–5, the arms
+// following the opposite hip by equation 6, and PD servos on every DOF (equation 7) whose set
+// points move along smooth trajectories.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/body_state.hpp"
+#include "controller/trajectory.hpp"
+#include "model/human_system.hpp"
+
+namespace athletics::sim {
+
+// assets/behaviours/run.yaml (the procedure that produced the numbers is written there and in
+// docs/running.md). Angles in rad here, degrees in the file.
+struct RunParameters {
+  // Foot placement (equations 2–3).
+  double speedGain = 0.06;           // k, s: hip-to-heel offset per m/s of speed error
+  double legLengthTouchdown = 0.84;  // m, hip to ankle at touchdown (gives z_hh)
+  double lateralOffset = 0.04;       // m, the heel lands this much inward of the hip
+  double groundSpeedMatch = 0.08;    // m, extra forward reach of the swing foot early in flight
+  double footPitchTouchdown = -0.15; // rad, foot angle to the ground at touchdown (< 0: toes up)
+  double stanceDurationInitial = 0.22; // s, t_s before the first stance has been measured
+  // Stance.
+  double toeContactFraction = 0.4;   // of the expected stance duration: heel-and-toe → toe
+  double kneeTouchdown = 0.2;        // rad, knee set point at touchdown (the spring's rest)
+  double kneeStartCompression = 0.3; // rad, extra knee flexion of the mid-stance start pose
+  double kneeStanceKp = 8, kneeStanceKd = 0.3;   // N·m/rad, N·m·s/rad per kg
+  double hipStanceKp = 20, hipStanceKd = 1.5;    // per kg, attitude servo
+  double hipYawStanceKp = 4, hipYawStanceKd = 0.3;
+  double ankleStanceKp = 6, ankleStanceKd = 0.2; // per kg, heel / heel-and-toe
+  double ankleThrust = 0.5;          // rad, plantarflexion set point after → toe contact
+  double ankleThrustKp = 12, ankleThrustKd = 0.3;// per kg
+  double kneeThrust = 0.05;          // rad, knee set point in toe contact
+  double toeKp = 1, toeKd = 0.05;    // per kg
+  double bodyPitch = 0.08;           // rad, desired forward lean of the pelvis
+  double rollGain = 0.0;             // rad per (m/s²) of lateral acceleration demand (lean into curves)
+  // Swing and idle legs.
+  double swingHipKp = 6, swingHipKd = 0.4;       // per kg
+  double swingKneeKp = 2, swingKneeKd = 0.12;
+  double swingAnkleKp = 0.5, swingAnkleKd = 0.03;
+  double idleKnee = 1.6;             // rad, the idle leg's knee is bent this much ("shortened")
+  double idleAnkle = -0.1;           // rad
+  double idleHipMax = -0.9;          // rad, most forward the mirrored idle hip may go
+  // Upper body.
+  double armScale = 0.8;             // equation 6: k
+  double armOffset = -0.1;           // equation 6: γ0, rad
+  double elbow = -1.4;               // rad
+  double elbowSwing = 0.2;           // rad, elbow oscillation amplitude with the arm swing
+  double shoulderRoll = 0.12;        // rad, abduction
+  double waistPitch = 0.05;          // rad
+  double trunkKpScale = 1.0;         // × the model's waist gains
+  // Trajectories (equation 7): set points follow targets through a critically damped filter.
+  double setPointBandwidth = 60;     // rad/s
+  double gainBlendTime = 0.03;       // s, gains and stance/swing laws blend over this time
+  // Contact detection.
+  double contactForce = 20;          // N, a foot carries load above this
+  double liftoffForce = 10;          // N, below this the foot is unloaded
+  double unloadForce = 150;          // N, toe contact → unloading when the load falls below this
+  double loadingTime = 0.01;         // s, minimum time in loading / unloading
+};
+RunParameters loadRunParameters(const std::string& path);
+
+// Equations 2–3: the desired hip-to-heel offset on the ground at touchdown, m, world axes.
+// ts: expected stance time (s); velocity, desired: m/s on the ground plane; heading θ (rad);
+// footLength l_f (m, heel to ball); k (s).
+Vec2 footPlacement(double ts, const Vec2& velocity, const Vec2& desired, double heading, double footLength, double k);
+
+class RunController : public ActorController {
+ public:
+  enum State { kFlight, kLoading, kHeel, kHeelToe, kToe, kUnloading };
+
+  RunController(const ActorModel& actor, const SimTK::SimbodyMatterSubsystem& matter, RunParameters parameters);
+
+  void command(const SimTK::State& state, std::vector<ServoCommand>& commands) const override;
+  void update(const SimTK::State& state) override;
+
+  int activeLeg() const { return active_; }            // 0 left, 1 right
+  double expectedStance() const { return stanceEstimate_; }
+  const std::vector<double>& stanceDurations() const { return stanceDurations_; }
+
+ private:
+  struct LegDofs { int hipPitch, hipRoll, hipYaw, knee, ankle, toe; };
+  // A set point that follows a target with a critically damped second-order filter. Between
+  // updates its value is the exact constant-acceleration path, so commands are continuous.
+  struct Filtered {
+    double value = 0, rate = 0, acceleration = 0, since = 0;
+    double at(double t) const { const double s = t - since; return value + rate * s + 0.5 * acceleration * s * s; }
+    double rateAt(double t) const { return rate + acceleration * (t - since); }
+    void reset(double v, double t) { value = v; rate = 0; acceleration = 0; since = t; }
+    void step(double target, double t, double omega);
+  };
+  struct Foot { double force = 0; bool heel = false, ball = false, any = false; };
+
+  Foot measureFoot(const SimTK::State& state, int leg) const;
+  void computeTargets(const SimTK::State& state);
+  double desiredSpeed(double t) const;
+  double desiredHeading(double t) const;
+
+  const ActorModel& actor_;
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  RunParameters p_;
+  LegDofs legs_[2];
+  int footSegment_[2], toesSegment_[2];
+  int waist_[3], neck_[3], shoulder_[2][3], elbow_[2], wrist_[2][2];
+  double thigh_ = 0.43, shank_ = 0.44;   // m
+  double heelBehindAnkle_ = 0.03, ankleHeight_ = 0.07, footLength_ = 0.15;  // m
+  std::vector<int> heelContacts_[2], ballContacts_[2];  // contact indices per foot
+
+  int active_ = 0;
+  double touchdownTime_ = -1, liftoffTime_ = 0, stanceEstimate_ = 0.22;
+  std::vector<double> stanceDurations_;
+  double alphaLo_[2] = {0, 0}, betaLo_[2] = {0, 0};   // idle / active hip pitch, roll at liftoff
+  std::vector<Filtered> angle_, kp_, kd_;              // [dof]
+  std::vector<double> target_, targetKp_, targetKd_;   // [dof]
+  SmoothTransition stanceWeight_[2];                   // 1: the leg's hip servos the body attitude
+  double lastUpdate_ = 0;
+  double kneeRest_ = 0.2;              // rad, the stance knee spring's rest angle
+  double comTouchdownHeight_ = 0.95;  // m, COM height at the last touchdown
+  const SimTK::CompliantContactSubsystem* contact_ = nullptr;
+  std::vector<SimTK::Vec3> sphereForce_;  // [contact] N, at the last update
+};
+
+}  // namespace athletics::sim
