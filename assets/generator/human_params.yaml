@@ -198,7 +198,7 @@ models:
       foot_length: 0.152
       heel_behind_ankle: 0.25        # fraction of foot length
       ball: 0.72                     # metatarsal heads, fraction of foot length from the heel
-      heel_contact: 0.14             # contact sphere stations, fractions of foot length
+      heel_contact: 0.10            # contact sphere stations, fractions of foot length (heel sphere one radius inside the heel)
       ball_contact_back: 0.03
       toe_contact: 0.93
     extents:                 # pelvis/torso/head: [bottom z, top z] fractions of stature;
@@ -242,7 +242,7 @@ models:
       foot_length: 0.150
       heel_behind_ankle: 0.25
       ball: 0.72
-      heel_contact: 0.14
+      heel_contact: 0.10
       ball_contact_back: 0.03
       toe_contact: 0.93
     extents:

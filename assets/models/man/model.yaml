@@ -183,10 +183,10 @@ segments:               # parents before children; the first segment is the root
       dofs:
         - {name: toe_r_pitch, axis: y, min: -60, max: 40, torque_limit: 50.0, kp: 0.1502, kd: 0.0100}
 contacts:               # spheres for compliant ground contact and fall detection; centre in the model frame
-  - {name: foot_l_heel_medial, segment: foot_l, position: [-0.0301, 0.0743, 0.0200], radius: 0.0200}
-  - {name: foot_r_heel_medial, segment: foot_r, position: [-0.0301, -0.0743, 0.0200], radius: 0.0200}
-  - {name: foot_l_heel_lateral, segment: foot_l, position: [-0.0301, 0.1058, 0.0200], radius: 0.0200}
-  - {name: foot_r_heel_lateral, segment: foot_r, position: [-0.0301, -0.1058, 0.0200], radius: 0.0200}
+  - {name: foot_l_heel_medial, segment: foot_l, position: [-0.0410, 0.0756, 0.0200], radius: 0.0200}
+  - {name: foot_r_heel_medial, segment: foot_r, position: [-0.0410, -0.0756, 0.0200], radius: 0.0200}
+  - {name: foot_l_heel_lateral, segment: foot_l, position: [-0.0410, 0.1043, 0.0200], radius: 0.0200}
+  - {name: foot_r_heel_lateral, segment: foot_r, position: [-0.0410, -0.1043, 0.0200], radius: 0.0200}
   - {name: foot_l_ball_medial, segment: foot_l, position: [0.1204, 0.0594, 0.0150], radius: 0.0150}
   - {name: foot_r_ball_medial, segment: foot_r, position: [0.1204, -0.0594, 0.0150], radius: 0.0150}
   - {name: foot_l_ball_lateral, segment: foot_l, position: [0.1204, 0.1130, 0.0150], radius: 0.0150}

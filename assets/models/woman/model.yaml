@@ -165,10 +165,10 @@ segments:               # parents before children; the first segment is the root
         - {name: ankle_r_pitch, axis: y, min: -30, max: 50, torque_limit: 137.9, kp: 3.5943, kd: 0.2396}
         - {name: ankle_r_roll, axis: x, min: -25, max: 25, torque_limit: 69.0, kp: 1.0150, kd: 0.0677}
 contacts:               # spheres for compliant ground contact and fall detection; centre in the model frame
-  - {name: foot_l_heel_medial, segment: foot_l, position: [-0.0261, 0.0702, 0.0176], radius: 0.0176}
-  - {name: foot_r_heel_medial, segment: foot_r, position: [-0.0261, -0.0702, 0.0176], radius: 0.0176}
-  - {name: foot_l_heel_lateral, segment: foot_l, position: [-0.0261, 0.0974, 0.0176], radius: 0.0176}
-  - {name: foot_r_heel_lateral, segment: foot_r, position: [-0.0261, -0.0974, 0.0176], radius: 0.0176}
+  - {name: foot_l_heel_medial, segment: foot_l, position: [-0.0355, 0.0713, 0.0176], radius: 0.0176}
+  - {name: foot_r_heel_medial, segment: foot_r, position: [-0.0355, -0.0713, 0.0176], radius: 0.0176}
+  - {name: foot_l_heel_lateral, segment: foot_l, position: [-0.0355, 0.0961, 0.0176], radius: 0.0176}
+  - {name: foot_r_heel_lateral, segment: foot_r, position: [-0.0355, -0.0961, 0.0176], radius: 0.0176}
   - {name: foot_l_ball_medial, segment: foot_l, position: [0.1043, 0.0572, 0.0132], radius: 0.0132}
   - {name: foot_r_ball_medial, segment: foot_r, position: [0.1043, -0.0572, 0.0132], radius: 0.0132}
   - {name: foot_l_ball_lateral, segment: foot_l, position: [0.1043, 0.1037, 0.0132], radius: 0.0132}

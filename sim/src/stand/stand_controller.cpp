@@ -162,16 +162,23 @@ void StandController::computePoseComShifts() {
   poseShiftsReady_ = true;
 }
 
-double StandController::feedForwardLean(double now) const {
-  if (!poseShiftsReady_) return 0;
-  // Look ahead: the ankles need time to move the body, so the lean leads the pose.
-  const double time = now + parameters_.feedForwardLead;
+double StandController::poseComShift(double time) const {
   for (std::size_t k = keys_.size(); k-- > 0;) {
     if (keys_[k].blend.start > time) continue;
-    const double shift = keyFromShift_[k] + (keyToShift_[k] - keyFromShift_[k]) * keys_[k].blend.value(time);
-    return shift / comHeight_;  // rad: lean back (positive ankle pitch) by the pose's COM shift
+    return keyFromShift_[k] + (keyToShift_[k] - keyFromShift_[k]) * keys_[k].blend.value(time);
   }
   return 0;
+}
+
+double StandController::feedForwardLean(double now) const {
+  if (!poseShiftsReady_) return 0;
+  // The ankles need time to move the body: the lean leads a pose that carries the COM away
+  // from neutral, and lags one that brings it back (the larger of now and ahead), so it never
+  // leans the body back before the trunk has come up.
+  const double current = poseComShift(now);
+  const double ahead = poseComShift(now + parameters_.feedForwardLead);
+  const double shift = std::abs(ahead) > std::abs(current) ? ahead : current;
+  return shift / comHeight_;  // rad: lean back (positive ankle pitch) by the pose's COM shift
 }
 
 void StandController::upperBodyPose(double time, std::vector<ServoCommand>& commands) const {

@@ -61,6 +61,7 @@ class StandController : public ActorController {
   Balance measureBalance(const SimTK::State& state) const;
   std::vector<double> poseVector(const std::string& pose) const;
   void computePoseComShifts();
+  double poseComShift(double time) const;  // m, forward, of the choreographed pose
   double feedForwardLean(double time) const;
 
   const ActorModel& actor_;
