@@ -6,3 +6,5 @@ target_include_directories(athletics_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(athletics_render PUBLIC athletics_pipeline
                       PRIVATE embree OpenEXR::OpenEXR TBB::tbb yaml-cpp)
+# preview.cpp writes PNGs with the pipeline's libpng writer (pipeline/src/plot_png.hpp).
+target_include_directories(athletics_render PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src)

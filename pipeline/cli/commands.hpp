@@ -12,6 +12,7 @@ int runCheck(const std::vector<std::string>& args);    // check_command.cpp
 int runSim(const std::vector<std::string>& args);      // sim_command.cpp
 int runInspect(const std::vector<std::string>& args);  // inspect_command.cpp
 int runRender(const std::vector<std::string>& args);   // render_command.cpp
+int runPreview(const std::vector<std::string>& args);  // render_command.cpp
 
 // The project root holding assets/: $ATHLETICS_ROOT, else the source tree built from.
 std::string defaultProjectRoot();

@@ -18,6 +18,7 @@ const char* kUsage =
     "  sim SHOT.yaml -o cache/SHOT/sim.h5   run the simulation stage\n"
     "  inspect CACHE.h5 [...]               summarise, list, export or plot a cache\n"
     "  render SHOT.yaml --sim CACHE.h5 -o renders/SHOT/   ray trace the frames to OpenEXR\n"
+    "  preview SHOT.yaml -i renders/SHOT/ -o renders/SHOT/preview/   PNGs, contact sheet, MP4\n"
     "\n"
     "Run `athletics COMMAND --help` for a command's options.\n"
     "Exit codes: 0 success, 1 failure while running, 2 bad input.\n";
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (command == "sim") return cli::runSim(args);
     if (command == "inspect") return cli::runInspect(args);
     if (command == "render") return cli::runRender(args);
+    if (command == "preview") return cli::runPreview(args);
     std::fprintf(stderr, "athletics: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return kExitBadInput;
   } catch (const InputError& error) {

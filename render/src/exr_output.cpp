@@ -11,6 +11,7 @@
 #include <ImfVecAttribute.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <half.h>
@@ -47,11 +48,49 @@ std::vector<float>& planeOf(FrameImage& image, int plane) {
 
 Imath::V3d toV3d(const D3& v) { return Imath::V3d(v[0], v[1], v[2]); }
 
+// ffmpeg's EXR reader (libavcodec 59, Debian 12) reads at most 255 bytes of an attribute it does
+// not know and then loses its place in the header ("Missing compression attribute"). So text
+// that can be long (the id table, the input manifest) is stored as numbered attributes
+// NAME.000, NAME.001, ... of at most kMaxAttributeBytes each, split after whole lines where it
+// can be, and joined again on reading.
+constexpr size_t kMaxAttributeBytes = 255;
+
+std::string pieceName(const std::string& name, int index) {
+  char suffix[16];
+  std::snprintf(suffix, sizeof suffix, ".%03d", index);
+  return name + suffix;
+}
+
+void insertLongText(Imf::Header& header, const std::string& name, const std::string& text) {
+  size_t at = 0;
+  int index = 0;
+  do {
+    size_t length = std::min(kMaxAttributeBytes, text.size() - at);
+    if (at + length < text.size()) {
+      const size_t newline = text.rfind('\n', at + length - 1);
+      if (newline != std::string::npos && newline >= at) length = newline + 1 - at;
+    }
+    header.insert(pieceName(name, index++), Imf::StringAttribute(text.substr(at, length)));
+    at += length;
+  } while (at < text.size());
+}
+
 template <class Attribute, class Value>
 bool find(const Imf::Header& header, const char* name, Value& value) {
   const Attribute* attribute = header.findTypedAttribute<Attribute>(name);
   if (attribute) value = attribute->value();
   return attribute != nullptr;
+}
+
+bool findLongText(const Imf::Header& header, const std::string& name, std::string& text) {
+  std::string piece;
+  text.clear();
+  int index = 0;
+  while (find<Imf::StringAttribute>(header, pieceName(name, index).c_str(), piece)) {
+    text += piece;
+    ++index;
+  }
+  return index > 0;
 }
 
 }  // namespace
@@ -81,9 +120,9 @@ void writeFrameExr(const std::string& path, const FrameImage& image, const Frame
     header.insert("athletics/cameraPosition", Imf::V3dAttribute(toV3d(info.cameraPosition)));
     header.insert("athletics/cameraTarget", Imf::V3dAttribute(toV3d(info.cameraTarget)));
     header.insert("athletics/fov", Imf::DoubleAttribute(info.fovDeg));
-    header.insert("athletics/ids", Imf::StringAttribute(info.idTable));
+    insertLongText(header, "athletics/ids", info.idTable);
     header.insert("athletics/inputHash", Imf::StringAttribute(info.inputHash));
-    header.insert("athletics/inputManifest", Imf::StringAttribute(info.inputManifest));
+    insertLongText(header, "athletics/inputManifest", info.inputManifest);
 
     // RGBA are stored as half: convert into buffers of their own (EXR converts only on read).
     const size_t n = size_t(image.width) * size_t(image.height);
@@ -142,9 +181,9 @@ FrameImage readFrameExr(const std::string& path, FrameInfo* info) {
       if (find<Imf::V3dAttribute>(header, "athletics/cameraPosition", v)) info->cameraPosition = {v.x, v.y, v.z};
       if (find<Imf::V3dAttribute>(header, "athletics/cameraTarget", v)) info->cameraTarget = {v.x, v.y, v.z};
       find<Imf::DoubleAttribute>(header, "athletics/fov", info->fovDeg);
-      find<Imf::StringAttribute>(header, "athletics/ids", info->idTable);
+      findLongText(header, "athletics/ids", info->idTable);
       find<Imf::StringAttribute>(header, "athletics/inputHash", info->inputHash);
-      find<Imf::StringAttribute>(header, "athletics/inputManifest", info->inputManifest);
+      findLongText(header, "athletics/inputManifest", info->inputManifest);
     }
   } catch (const std::exception& error) {
     throw InputError(SourceLocation{path, 0, 0}, "", std::string("not a readable athletics frame: ") + error.what());

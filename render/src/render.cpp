@@ -26,15 +26,14 @@ std::string framePath(const std::string& outputDir, const std::string& shotName,
   return (std::filesystem::path(outputDir) / (shotName + name)).string();
 }
 
-RenderResult runRender(const Shot& shot, const RenderConfig& config) {
+RenderResult runRender(const Shot& shotAsWritten, const RenderConfig& config) {
   using namespace render;
+  Shot shot = shotAsWritten;
+  if (config.width > 0) shot.render.width = config.width;
+  if (config.height > 0) shot.render.height = config.height;
+  if (config.samplesPerPixel > 0) shot.render.samplesPerPixel = config.samplesPerPixel;
   const auto start = std::chrono::steady_clock::now();
-  const int first = config.firstFrame >= 0 ? config.firstFrame : shot.firstFrame;
-  const int last = config.lastFrame >= 0 ? config.lastFrame : shot.lastFrame;
-  if (first < shot.firstFrame || last > shot.lastFrame || first > last)
-    throw InputError(SourceLocation{shot.file, 0, 0}, "frames",
-                     "frames " + std::to_string(first) + "-" + std::to_string(last) + " are not within the shot's frames " +
-                         std::to_string(shot.firstFrame) + "-" + std::to_string(shot.lastFrame));
+  const auto [first, last] = checkedFrameRange(shot, config.firstFrame, config.lastFrame);
 
   const SimRecording recording = readSimCache(config.simCachePath);
   if (recording.shotName != shot.name)

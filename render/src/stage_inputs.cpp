@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "athletics/errors.hpp"
+
 namespace athletics::render {
 namespace {
 
@@ -41,6 +43,16 @@ std::string renderInputsCanonical(const Shot& shot) {
     text += "prop " + p.name + " " + p.asset + " position " + vec(p.position) + " heading " + number(p.headingRad) +
             " scale " + vec(p.scale) + "\n";
   return text;
+}
+
+FrameRange checkedFrameRange(const Shot& shot, int first, int last) {
+  const FrameRange range{first >= 0 ? first : shot.firstFrame, last >= 0 ? last : shot.lastFrame};
+  if (range.first < shot.firstFrame || range.last > shot.lastFrame || range.first > range.last)
+    throw InputError(SourceLocation{shot.file, 0, 0}, "frames",
+                     "frames " + std::to_string(range.first) + "-" + std::to_string(range.last) +
+                         " are not within the shot's frames " + std::to_string(shot.firstFrame) + "-" +
+                         std::to_string(shot.lastFrame));
+  return range;
 }
 
 }  // namespace athletics::render

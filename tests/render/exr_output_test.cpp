@@ -4,8 +4,10 @@
 #include <ImfChannelList.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "athletics/errors.hpp"
@@ -87,6 +89,37 @@ TEST(ExrOutput, ATruncatedFileHasNoTrustedHashAndDoesNotRead) {
   EXPECT_FALSE(readFrameInputHash(path, hash));
   EXPECT_THROW(readFrameExr(path), InputError);
   EXPECT_FALSE(readFrameInputHash(dir + "/missing.exr", hash));
+}
+
+// The id table and input manifest of a real shot run to kilobytes; ffmpeg 5.1's EXR reader loses
+// its place after any attribute over 255 bytes, so they are split and must join up again.
+TEST(ExrOutput, LongHeaderTextsAreSplitIntoShortAttributesAndJoinAgain) {
+  const std::string dir = testing_support::renderTempDir("exr_long");
+  FrameImage image;
+  image.resize(40, 20);
+  FrameInfo info;
+  for (int i = 0; i < 60; ++i) info.idTable += std::to_string(i) + " woman/segment_" + std::to_string(i) + "\n";
+  for (int i = 0; i < 40; ++i)
+    info.inputManifest += "file:assets/models/woman/meshes/part" + std::to_string(i) + ".obj\t" + std::string(64, 'a') + "\n";
+  info.inputManifest += "file:" + std::string(600, 'x') + "\t" + std::string(64, 'b') + "\n";  // one line over 255
+  info.inputHash = std::string(64, 'c');
+  const std::string path = dir + "/long.0001.exr";
+  writeFrameExr(path, image, info);
+
+  FrameInfo back;
+  readFrameExr(path, &back);
+  EXPECT_EQ(back.idTable, info.idTable);
+  EXPECT_EQ(back.inputManifest, info.inputManifest);
+  Imf::InputFile file(path.c_str());
+  for (auto a = file.header().begin(); a != file.header().end(); ++a) {
+    const auto* text = dynamic_cast<const Imf::StringAttribute*>(&a.attribute());
+    if (text) {
+      EXPECT_LE(text->value().size(), 255u) << a.name();
+    }
+  }
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
+  EXPECT_EQ(std::system(("ffmpeg -nostdin -v error -i '" + path + "' -f null - >/dev/null 2>&1").c_str()), 0)
+      << "ffmpeg cannot read " << path;
 }
 
 TEST(ExrOutput, AnUnwritableTargetIsARunError) {
