@@ -4,7 +4,7 @@
 run:
   # Foot placement at touchdown (equations 2-3)
   speed_gain: 0.06               # k, s: hip-to-heel offset per m/s of speed error
-  leg_length_touchdown: 0.82     # m, hip to ankle at touchdown (fixes z_hh)
+  leg_length_touchdown: 0.86     # m, hip to ankle at touchdown (fixes z_hh)
   lateral_offset: 0.04           # m, heel lands this far inward of the hip
   ground_speed_match: 0.08       # m, extra forward reach early in flight, removed before touchdown
   foot_pitch_touchdown_deg: -8   # foot to ground at touchdown (< 0: toes up, heel lands first)
@@ -13,16 +13,16 @@ run:
   toe_contact_fraction: 0.4      # heel-and-toe -> toe at this fraction of the expected stance
   knee_touchdown_deg: 20         # start pose (the spring's rest is the measured touchdown angle)
   knee_start_compression_deg: 15 # the start pose: mid-stance, knee this much past touchdown
-  knee_stance_kp: 5.0
+  knee_stance_kp: 10.0
   knee_stance_kd: 0.3
-  hip_stance_kp: 30.0            # stance hip: body attitude servo
-  hip_stance_kd: 3.0
+  hip_stance_kp: 45.0            # stance hip: body attitude servo
+  hip_stance_kd: 4.0
   hip_yaw_stance_kp: 4.0
   hip_yaw_stance_kd: 0.3
   ankle_stance_kp: 6.0           # heel / heel-and-toe: compliant, foot towards flat
   ankle_stance_kd: 0.2
-  ankle_thrust_deg: 30           # plantarflexion set point after heel-and-toe -> toe
-  ankle_thrust_kp: 12.0
+  ankle_thrust_deg: 20           # plantarflexion set point after heel-and-toe -> toe
+  ankle_thrust_kp: 10.0
   ankle_thrust_kd: 0.3
   knee_thrust_deg: 3
   toe_kp: 1.0
@@ -30,10 +30,10 @@ run:
   body_pitch_deg: 5              # desired forward lean of the pelvis
   roll_gain: 0.0                 # lean into curves (not used yet)
   # Swing (active leg in flight) and idle leg
-  swing_hip_kp: 6.0
-  swing_hip_kd: 0.4
-  swing_knee_kp: 2.0
-  swing_knee_kd: 0.12
+  swing_hip_kp: 8.0
+  swing_hip_kd: 0.5
+  swing_knee_kp: 4.0
+  swing_knee_kd: 0.2
   swing_ankle_kp: 0.5
   swing_ankle_kd: 0.03
   idle_knee_deg: 90              # the idle leg is shortened

@@ -484,3 +484,42 @@ TEST(CheckCommand, HelpAndBadArguments) {
 
 }  // namespace
 }  // namespace athletics
+
+// The run behaviour's row of the behaviour table (issue 4): speed 2.5–5 m/s, heading in
+// degrees, and the actor's start.speed.
+namespace athletics {
+namespace {
+
+std::string runShot(const std::string& key0, const std::string& key1) {
+  std::string text = kMinimal;
+  const auto swap = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  swap("behaviour: stand", "behaviour: run  ");
+  swap("{time: 0, pose: neutral}", key0);
+  swap("{time: 1, pose: bow}", key1);
+  return text;
+}
+
+TEST_F(ShotTest, RunSpeedHeadingAndStartSpeedAreRead) {
+  std::string text = runShot("{time: 0, speed: 4, heading: 90}", "{time: 1, speed: 2.5, ramp: 1}");
+  text.replace(text.find("    choreography:"), 17, "    start: {speed: 3.5}\n    choreography:");
+  const Shot shot = load(text);
+  const Actor& actor = shot.actors.at(0);
+  EXPECT_EQ(actor.behaviour, "run");
+  EXPECT_DOUBLE_EQ(actor.startSpeed, 3.5);
+  EXPECT_DOUBLE_EQ(actor.choreography.at(0).numbers.at("speed"), 4);
+  EXPECT_NEAR(actor.choreography.at(0).numbers.at("heading"), M_PI / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(actor.choreography.at(1).numbers.at("speed"), 2.5);
+  EXPECT_NE(simInputsCanonical(shot).find("speed 3.5"), std::string::npos);
+}
+
+TEST_F(ShotTest, RunSpeedOutsideTheRunnersRangeIsRejected) {
+  expectError(runShot("{time: 0, speed: 8}", "{time: 1, speed: 3}"), 9, 26, "actors[0].choreography[0].speed",
+              "2.5–5 m/s");
+}
+
+TEST_F(ShotTest, RunTakesNoPose) {
+  expectError(runShot("{time: 0, pose: bow}", "{time: 1, speed: 3}"), 9, 19, "actors[0].choreography[0].pose", "speed");
+}
+
+}  // namespace
+}  // namespace athletics

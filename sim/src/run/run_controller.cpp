@@ -200,13 +200,14 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
   target_[legs_[0].hipPitch] = -kneeMid / 2 - p_.bodyPitch;
   target_[legs_[0].knee] = kneeMid;
   target_[legs_[0].ankle] = -kneeMid / 2;
-  target_[legs_[1].hipPitch] = -0.2;
+  // Hip angles at the (virtual) previous liftoff, for equation 4: idle leg back, active forward.
+  alphaLo_[0] = 0.3;
+  betaLo_[0] = -0.6;
+  target_[legs_[1].hipPitch] = alphaLo_[0] - (target_[legs_[0].hipPitch] - betaLo_[0]);
   target_[legs_[1].knee] = p_.idleKnee;
   target_[legs_[1].ankle] = p_.idleAnkle;
-  kneeRest_ = p_.kneeTouchdown;
+  kneeRest_ = kneeMid;
   touchdownTime_ = -0.5 * stanceEstimate_;
-  alphaLo_[0] = 0.4;
-  betaLo_[0] = -0.45;
   stanceWeight_[0] = {0, 0, 1, 1};
   stanceWeight_[1] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {

@@ -1,0 +1,98 @@
+// sim/src/run/run_controller.cpp: what works today. Equations 2–3 against a hand computation,
+// the data file, and the Figure 3 state machine on a short run (touchdown, heel-and-toe, toe
+// contact, unloading, liftoff and the leg swap). The acceptance tests (20 s at each speed)
+// are run_speed_long_test.cpp.
+#include "run/run_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "athletics/errors.hpp"
+#include "athletics/sim.hpp"
+#include "run_test_shot.hpp"
+
+namespace athletics::sim {
+namespace {
+
+TEST(RunFootPlacement, MatchesEquations2And3ByHand) {
+  // t_s = 0.2 s, ẋ = 4, ẏ = 0.1, ẋd = 4.5, ẏd = 0, θ = 0, l_f = 0.15 m, k = 0.06 s:
+  // x_hh = ½(0.2·4 − 0.15) + 0.06(4 − 4.5) = 0.325 − 0.03 = 0.295
+  // y_hh = ½(0.2·0.1 − 0) + 0.06(0.1 − 0) = 0.01 + 0.006 = 0.016
+  const Vec2 hh = footPlacement(0.2, Vec2(4, 0.1), Vec2(4.5, 0), 0, 0.15, 0.06);
+  EXPECT_NEAR(hh[0], 0.295, 1e-12);
+  EXPECT_NEAR(hh[1], 0.016, 1e-12);
+  // Facing +Y (θ = 90°): the heel-to-ball shift moves to y.
+  const Vec2 turned = footPlacement(0.2, Vec2(0, 4), Vec2(0, 4), M_PI / 2, 0.15, 0.06);
+  EXPECT_NEAR(turned[0], 0, 1e-12);
+  EXPECT_NEAR(turned[1], 0.5 * (0.8 - 0.15), 1e-12);
+}
+
+TEST(RunParameters, ReadsTheDataFileInDegrees) {
+  const RunParameters p = loadRunParameters(std::string(ATHLETICS_SOURCE_DIR) + "/assets/behaviours/run.yaml");
+  EXPECT_GT(p.legLengthTouchdown, 0.7);
+  EXPECT_LT(p.legLengthTouchdown, 0.875);  // shorter than the straight leg (thigh + shank)
+  EXPECT_GT(p.toeContactFraction, 0.29);   // the paper: 30–50 % of the expected stance
+  EXPECT_LT(p.toeContactFraction, 0.51);
+  EXPECT_LT(std::abs(p.bodyPitch), 0.5);   // radians, not degrees
+}
+
+TEST(RunParameters, RejectsAnUnknownConstant) {
+  const auto path = std::filesystem::temp_directory_path() / "athletics_run_params_unknown.yaml";
+  std::ifstream in(std::string(ATHLETICS_SOURCE_DIR) + "/assets/behaviours/run.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text += "  speed_gian: 0.1\n";
+  std::ofstream(path) << text;
+  EXPECT_THROW(loadRunParameters(path.string()), InputError);
+  std::filesystem::remove(path);
+}
+
+// The first ~0.5 s of a 4 m/s run: the runner starts in mid-stance on the left leg, pushes
+// off, flies, lands on the right and pushes off again.
+TEST(RunStateMachine, StancePhasesLiftoffAndTouchdownInFigure3Order) {
+  const Shot shot = run_testing::straightRunShot("run_state_machine", 4.0, 0.5, true);
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  const SimRecording recording = runSimulation(shot, config);
+  const std::vector<StateEvent>& events = recording.actors.at(0).events;
+  ASSERT_FALSE(events.empty());
+  // Every transition is one of Figure 3's arrows (plus toe ↔ unloading if the load comes back).
+  const auto allowed = [](const std::string& from, const std::string& to) {
+    static const std::vector<std::pair<std::string, std::string>> arrows = {
+        {"flight", "loading"}, {"loading", "heel"}, {"loading", "heel_toe"}, {"loading", "flight"},
+        {"heel", "heel_toe"},  {"heel", "toe"},     {"heel_toe", "toe"},     {"toe", "unloading"},
+        {"unloading", "toe"},  {"unloading", "flight"}};
+    for (const auto& [a, b] : arrows)
+      if (a == from && b == to) return true;
+    return false;
+  };
+  int liftoffs = 0, touchdowns = 0;
+  double firstLiftoff = -1, firstTouchdown = -1;
+  for (const StateEvent& event : events) {
+    EXPECT_TRUE(allowed(event.from, event.to)) << event.from << " → " << event.to << " at " << event.time;
+    if (event.to == "flight") {
+      ++liftoffs;
+      if (firstLiftoff < 0) firstLiftoff = event.time;
+    }
+    if (event.to == "loading") {
+      ++touchdowns;
+      if (firstTouchdown < 0) firstTouchdown = event.time;
+    }
+  }
+  // Push-off from the start pose, a flight, a second stance.
+  EXPECT_GE(liftoffs, 2);
+  EXPECT_GE(touchdowns, 1);
+  ASSERT_GT(firstLiftoff, 0);
+  EXPECT_GT(firstTouchdown, firstLiftoff + 0.03);  // a real flight phase, not a bounce
+  // The toe-contact transition happens in every stance (thrust after heel-and-toe).
+  int toe = 0;
+  for (const StateEvent& event : events) toe += event.to == "toe";
+  EXPECT_GE(toe, 2);
+}
+
+}  // namespace
+}  // namespace athletics::sim
