@@ -3,7 +3,12 @@
 //      the woman model instanced 8 times (≥ 100k triangles) on the floor, 1 and 2 threads;
 //   2. one frame of a shot at its own settings (default: shots/stand.yaml at 1280×720, 16 spp)
 //      from a synthetic standing pose, 1 and 2 threads.
+//   3. one static OBJ scene against Embree's own `pathtracer` (embree-tools): the same file,
+//      resolution, samples and path length; `--write-obj` makes the scene (floor and two women
+//      in the reference pose, ~145k triangles), `--obj` renders it with our integrator.
 // usage: bench_render [SHOT.yaml]
+//        bench_render --write-obj SCENE.obj
+//        bench_render --obj SCENE.obj [--size W H] [--spp N] [--bounces B] [--threads T]
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
@@ -12,6 +17,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "athletics/render.hpp"
@@ -62,10 +69,87 @@ double rawRaysPerSecond(const Scene& scene, const CameraPose& pose, int threads,
   return count / seconds(start);
 }
 
+// The static comparison scene as one OBJ: the floor and two women side by side (Z up, m).
+void writeComparisonObj(const std::string& root, const std::string& path) {
+  std::ofstream out(path);
+  size_t base = 1, triangles = 0;
+  const auto put = [&](const RenderMesh& mesh, const D3& offset) {
+    for (const V3& v : mesh.positions) out << "v " << v.x + offset[0] << ' ' << v.y + offset[1] << ' ' << v.z + offset[2] << '\n';
+    for (const auto& t : mesh.triangles) out << "f " << base + t[0] << ' ' << base + t[1] << ' ' << base + t[2] << '\n';
+    base += mesh.positions.size();
+    triangles += mesh.triangles.size();
+  };
+  put(loadRenderMesh(root + "/assets/props/floor/floor.obj"), {0, 0, 0});
+  const ModelAsset woman = loadModelAsset(root, "woman");
+  for (double y : {-0.5, 0.5})
+    for (const SegmentAsset& s : woman.segments) put(s.mesh, {s.originInModel[0], s.originInModel[1] + y, s.originInModel[2]});
+  std::printf("wrote %s: %zu triangles\n", path.c_str(), triangles);
+}
+
+// The OBJ as one static mesh, the comparison camera (also passed to pathtracer), sun + sky.
+int renderComparisonObj(const std::string& path, int width, int height, int spp, int bounces, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  Scene scene;
+  scene.addObject(SceneObject{"scene", scene.addPrototype(loadRenderMesh(path)), 0, {}, {}});
+  scene.commit();
+  const double loadSeconds = seconds(start);
+  CameraPose pose;
+  pose.position = {4.0, 2.5, 1.3};
+  pose.target = {0, 0, 1.0};
+  pose.fovRad = 35 * M_PI / 180;
+  const std::vector<Material> materials{Material{"grey", {0.5f, 0.5f, 0.5f}, 0.0f, 1.0f}};
+  Light sun;
+  sun.direction = {-0.6, -0.3, -1};
+  sun.intensity = 3;
+  Light sky;
+  sky.type = "sky";
+  sky.intensity = 0.5;
+  const LightSet lights({sun, sky});
+  ImageRequest request;
+  request.width = width;
+  request.height = height;
+  request.threads = threads;
+  request.integrator.samplesPerPixel = spp;
+  request.integrator.maxBounces = bounces;
+  FrameImage image;
+  const auto renderStart = std::chrono::steady_clock::now();
+  const uint64_t rays = renderImage(scene, lights, materials, pose, request, image);
+  const double wall = seconds(renderStart);
+  const double intersect = rawRaysPerSecond(scene, pose, threads, false);
+  const double occluded = rawRaysPerSecond(scene, pose, threads, true);
+  std::printf("%s: %zu triangles, load+build %.2f s; %dx%d, %d spp, %d bounce(s), %d thread(s): render %.2f s, "
+              "total %.2f s, %.2f Mrays/s (%.1f rays/sample); raw rtcIntersect1 %.2f, rtcOccluded1 %.2f Mrays/s\n",
+              path.c_str(), scene.triangleCount(), loadSeconds, width, height, spp, bounces, threads, wall,
+              loadSeconds + wall, rays / wall / 1e6, double(rays) / (double(width) * height * spp), intersect / 1e6,
+              occluded / 1e6);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string root = ATHLETICS_SOURCE_DIR;
+  if (argc == 3 && std::string(argv[1]) == "--write-obj") {
+    writeComparisonObj(root, argv[2]);
+    return 0;
+  }
+  if (argc >= 3 && std::string(argv[1]) == "--obj") {
+    int width = 1280, height = 720, spp = 16, bounces = 1, threads = 2;
+    for (int i = 3; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--size" && i + 2 < argc) {
+        width = std::atoi(argv[++i]);
+        height = std::atoi(argv[++i]);
+      } else if (a == "--spp" && i + 1 < argc) spp = std::atoi(argv[++i]);
+      else if (a == "--bounces" && i + 1 < argc) bounces = std::atoi(argv[++i]);
+      else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+      else {
+        std::fprintf(stderr, "bench_render: unknown option '%s'\n", a.c_str());
+        return 2;
+      }
+    }
+    return renderComparisonObj(argv[2], width, height, spp, bounces, threads);
+  }
   const std::string shotPath = argc > 1 ? argv[1] : root + "/shots/stand.yaml";
 
   // 1. Same scene, raw Embree vs the integrator.
