@@ -86,6 +86,7 @@ int runSim(const std::vector<std::string>& args) {
   ProgressReporter progress("sim " + shot.name, quiet);
   SimConfig config;
   config.projectRoot = root;
+  config.inputHash = inputHash;
   config.progress = [&](double done, double total) { progress.update(done, total); };
   SimRecording failedRecording;
   if (!failedOutput.empty()) config.recordingOnFailure = &failedRecording;

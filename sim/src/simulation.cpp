@@ -168,7 +168,7 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   SimRecording recording;
   recording.toolVersion = ATHLETICS_VERSION;
   recording.shotName = shot.name;
-  recording.inputHash = simInputHash(shot, config.projectRoot);
+  recording.inputHash = config.inputHash.empty() ? simInputHash(shot, config.projectRoot) : config.inputHash;
   recording.sampleRate = shot.sim.sampleRate;
   sim::Recorder recorder(system, recording);
 

@@ -58,7 +58,9 @@ double bareSimbodySeconds(const athletics::Shot& shot, const std::string& root, 
   for (long i = 1; i <= samples; ++i)
     while (integrator.getTime() < i * step - 1e-12 && !integrator.isSimulationOver()) integrator.stepTo(i * step);
   simulated = integrator.getTime();
-  return seconds(begin);
+  const double wall = seconds(begin);
+  std::printf("  (bare run: %d steps, %d force evaluations)\n", integrator.getNumStepsTaken(), integrator.getNumRealizations());
+  return wall;
 }
 
 }  // namespace

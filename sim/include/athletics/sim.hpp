@@ -16,6 +16,9 @@ struct SimConfig {
   // If set, a run that fails (a fall, a numerical failure) leaves what it recorded up to the
   // failure here, so it can be written to a separate file and inspected.
   SimRecording* recordingOnFailure = nullptr;
+  // simInputHash(shot, projectRoot) if the caller has already computed it (it reads every
+  // model file), else empty and runSimulation computes it.
+  std::string inputHash;
 };
 
 // Simulates the shot from t = 0 to shot.duration() and records it at shot.sim.sampleRate.
