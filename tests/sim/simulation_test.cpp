@@ -21,28 +21,24 @@ namespace {
 
 using namespace testing_support;
 
+// The shot, and its recording made once per process (ctest runs each test in its own process,
+// so only the tests that need the recording pay for it).
 class Simulation : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    shot_ = new Shot(loadTestShot("push_stand.yaml"));
-    first_ = new SimRecording(runTimed(*shot_));
+  static const Shot& shot() {
+    static const Shot loaded = loadTestShot("push_stand.yaml");
+    return loaded;
   }
-  static void TearDownTestSuite() {
-    delete first_;
-    delete shot_;
-    first_ = nullptr;
-    shot_ = nullptr;
+  static const SimRecording& first() {
+    static const SimRecording recording = runTimed(shot());
+    return recording;
   }
-  static Shot* shot_;
-  static SimRecording* first_;
 };
-Shot* Simulation::shot_ = nullptr;
-SimRecording* Simulation::first_ = nullptr;
 
 // Newton's second law for the whole body: m a_com = F_contact + F_push + m g. Any other external
 // force (a hidden support, a mis-signed contact force) shows up as a residual.
 TEST_F(Simulation, PhysicsAudit) {
-  const SimRecording& recording = *first_;
+  const SimRecording& recording = first();
   const ActorTrack& actor = actorTrack(recording, "woman");
   const double weight = actor.mass * kGravity;
   double worst = 0, worstTime = 0, meanContactZ = 0;
@@ -66,7 +62,7 @@ TEST_F(Simulation, PhysicsAudit) {
 }
 
 TEST_F(Simulation, DisturbanceChannelFollowsTheShot) {
-  const SimRecording& recording = *first_;
+  const SimRecording& recording = first();
   const ActorTrack& actor = actorTrack(recording, "woman");
   for (std::size_t i = 0; i < recording.time.size(); ++i) {
     const double t = recording.time[i];
@@ -80,12 +76,12 @@ TEST_F(Simulation, DisturbanceChannelFollowsTheShot) {
 }
 
 TEST_F(Simulation, RecordingShapes) {
-  const SimRecording& recording = *first_;
+  const SimRecording& recording = first();
   const std::size_t n = recording.time.size();
   EXPECT_EQ(n, 3u * 240 + 1);
   EXPECT_EQ(recording.sampleRate, 240);
   EXPECT_EQ(recording.shotName, "push_stand");
-  EXPECT_EQ(recording.inputHash, simInputHash(*shot_, sourceDir()));
+  EXPECT_EQ(recording.inputHash, simInputHash(shot(), sourceDir()));
   EXPECT_EQ(recording.inputHash.size(), 64u);
   for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(recording.time[i], i / 240.0, 1e-9);
   ASSERT_EQ(recording.actors.size(), 1u);
@@ -189,31 +185,31 @@ bool sameRecording(const SimRecording& a, const SimRecording& b, std::string& di
 }
 
 TEST_F(Simulation, DeterministicRecordingAndCacheBytes) {
-  const SimRecording second = runTimed(*shot_);
+  const SimRecording second = runTimed(shot());
   std::string difference;
-  EXPECT_TRUE(sameRecording(*first_, second, difference)) << "runs differ in " << difference;
+  EXPECT_TRUE(sameRecording(first(), second, difference)) << "runs differ in " << difference;
   const auto dir = simTempDir("determinism");
-  writeSimCache((dir / "a.h5").string(), *first_);
+  writeSimCache((dir / "a.h5").string(), first());
   writeSimCache((dir / "b.h5").string(), second);
   const std::string a = readText(dir / "a.h5"), b = readText(dir / "b.h5");
   EXPECT_GT(a.size(), 10000u);
   EXPECT_TRUE(a == b) << "sim caches of two identical runs differ (" << a.size() << " vs " << b.size() << " bytes)";
   // And the file reads back as the recording.
   const SimRecording back = readSimCache((dir / "a.h5").string());
-  EXPECT_TRUE(sameRecording(*first_, back, difference)) << "read back differs in " << difference;
+  EXPECT_TRUE(sameRecording(first(), back, difference)) << "read back differs in " << difference;
   std::filesystem::remove_all(dir);
 }
 
 // The 60 N push becomes 600 N for 0.3 s: she falls, and the stage says who, when, and in which state.
 TEST_F(Simulation, UnwantedFallIsARunError) {
-  Shot shot = *shot_;
-  shot.disturbances[0].force = {600, 0, 0};
-  shot.disturbances[0].duration = 0.3;
+  Shot pushed = shot();
+  pushed.disturbances[0].force = {600, 0, 0};
+  pushed.disturbances[0].duration = 0.3;
   SimRecording partial;
   SimConfig config = simConfig();
   config.recordingOnFailure = &partial;
   try {
-    runSimulation(shot, config);
+    runSimulation(pushed, config);
     FAIL() << "a 600 N, 0.3 s push did not make her fall";
   } catch (const RunError& error) {
     const std::string message = error.what();
@@ -241,13 +237,13 @@ TEST_F(Simulation, UnwantedFallIsARunError) {
 // The same push with allow_fall: true runs to the end; she does end up down (so the fall
 // check above is not a false alarm). Sampled at 120 Hz, which the recording follows.
 TEST_F(Simulation, AllowedFallRunsToTheEnd) {
-  Shot shot = *shot_;
-  shot.disturbances[0].force = {600, 0, 0};
-  shot.disturbances[0].duration = 0.3;
-  shot.actors[0].allowFall = true;
-  shot.sim.sampleRate = 120;
+  Shot pushed = shot();
+  pushed.disturbances[0].force = {600, 0, 0};
+  pushed.disturbances[0].duration = 0.3;
+  pushed.actors[0].allowFall = true;
+  pushed.sim.sampleRate = 120;
   SimRecording recording;
-  ASSERT_NO_THROW(recording = runTimed(shot));
+  ASSERT_NO_THROW(recording = runTimed(pushed));
   ASSERT_EQ(recording.time.size(), 3u * 120 + 1);
   EXPECT_EQ(recording.sampleRate, 120);
   EXPECT_NEAR(recording.time[1], 1.0 / 120, 1e-12);
@@ -260,10 +256,10 @@ TEST_F(Simulation, AllowedFallRunsToTheEnd) {
 }
 
 TEST_F(Simulation, InputHashFollowsTheSimInputsOnly) {
-  const std::string base = simInputHash(*shot_, sourceDir());
-  EXPECT_EQ(base, simInputHash(*shot_, sourceDir()));
+  const std::string base = simInputHash(shot(), sourceDir());
+  EXPECT_EQ(base, simInputHash(shot(), sourceDir()));
   {
-    Shot camera = *shot_;
+    Shot camera = shot();
     camera.camera.position = {9, 9, 9};
     camera.camera.fovDeg = 60;
     camera.lights.clear();
@@ -271,7 +267,7 @@ TEST_F(Simulation, InputHashFollowsTheSimInputsOnly) {
     EXPECT_EQ(simInputHash(camera, sourceDir()), base) << "the camera, lights and render settings are not sim inputs";
   }
   {
-    Shot choreography = *shot_;
+    Shot choreography = shot();
     ChoreographyKey bow;
     bow.time = 1.5;
     bow.ramp = 1.0;
@@ -280,22 +276,22 @@ TEST_F(Simulation, InputHashFollowsTheSimInputsOnly) {
     EXPECT_NE(simInputHash(choreography, sourceDir()), base);
   }
   {
-    Shot ramp = *shot_;
+    Shot ramp = shot();
     ramp.actors[0].choreography[0].ramp = 0.25;
     EXPECT_NE(simInputHash(ramp, sourceDir()), base);
   }
   {
-    Shot push = *shot_;
+    Shot push = shot();
     push.disturbances[0].force[0] = 61;
     EXPECT_NE(simInputHash(push, sourceDir()), base);
   }
   {
-    Shot model = *shot_;
+    Shot model = shot();
     model.actors[0].model = "man";
     EXPECT_NE(simInputHash(model, sourceDir()), base);
   }
   {
-    Shot rate = *shot_;
+    Shot rate = shot();
     rate.sim.sampleRate = 120;
     EXPECT_NE(simInputHash(rate, sourceDir()), base);
   }
