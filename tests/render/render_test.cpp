@@ -94,6 +94,26 @@ void expectInputErrorAndNoFrames(Fixture& f, const std::string& mention) {
     for (const auto& entry : fs::directory_iterator(f.out)) ADD_FAILURE() << "left " << entry.path();
 }
 
+// --resolution / --samples: the overrides are used and hashed, so a preview frame is not taken
+// for the shot's own, and rendering at the shot's settings afterwards re-renders it.
+TEST(RenderStage, ResolutionAndSampleOverridesAreUsedAndPartOfTheHash) {
+  Fixture f("overrides");
+  f.config.firstFrame = f.config.lastFrame = 12;
+  f.config.width = 20;
+  f.config.height = 10;
+  f.config.samplesPerPixel = 1;
+  ASSERT_EQ(runRender(f.shot, f.config).written.size(), 1u);
+  render::FrameInfo info;
+  const render::FrameImage image = render::readFrameExr(framePath(f.out, "tiny", 12), &info);
+  EXPECT_EQ(image.width, 20);
+  EXPECT_EQ(image.height, 10);
+  EXPECT_EQ(info.samplesPerPixel, 1);
+  EXPECT_EQ(runRender(f.shot, f.config).skipped.size(), 1u);
+  f.config.width = f.config.height = f.config.samplesPerPixel = 0;
+  EXPECT_EQ(runRender(f.shot, f.config).written.size(), 1u);
+  EXPECT_EQ(render::readFrameExr(framePath(f.out, "tiny", 12)).width, f.shot.render.width);
+}
+
 TEST(RenderStage, RejectsACacheOfAnotherShot) {
   Shot other = tinyShot();
   other.name = "other";
