@@ -72,6 +72,8 @@ SupportPolygon convexHull(std::vector<Vec2> points) {
   std::sort(points.begin(), points.end(), [](const Vec2& a, const Vec2& b) {
     return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
   });
+  // Repeated points would give zero-length hull edges (a single point twice is one point).
+  points.erase(std::unique(points.begin(), points.end(), [](const Vec2& a, const Vec2& b) { return a == b; }), points.end());
   const auto turn = [](const Vec2& o, const Vec2& a, const Vec2& b) {
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
   };

@@ -105,6 +105,10 @@ constexpr double kSphereStiffnessFactor = 1000;
 
 // Simbody's friction is viscous below this slip speed. A planted foot must not creep, so it
 // is small; the stiffness that follows is what the implicit integrator is for.
+// Deepest the feet may be pressed into the ground at the start (m): far beyond the few mm
+// body weight needs on any allowed ground stiffness.
+constexpr double kMaxSettleDepth = 0.05;
+
 constexpr double kStictionTransitionVelocity = 1e-2;  // m/s; measured creep of a planted foot: ~0.1 mm/s
 
 }  // namespace
@@ -234,8 +238,26 @@ State ShotSystem::makeInitialState() {
       const Vec3 center = matter_.getMobilizedBody(contact.body).findStationLocationInGround(state, contact.centerInBody);
       lowest = std::min(lowest, center[2] - contact.radius);
     }
-    actor.bodies[0].setQToFitTransform(
-        state, Transform(heading, start + heading * Vec3(0, 0, pelvisOrigin[2]) - Vec3(0, 0, lowest)));
+    // Then press the athlete into the compliant ground until the contacts carry its weight, so
+    // the shot does not open with a drop onto unloaded feet (bisection on the depth; the
+    // contact force grows monotonically with it).
+    const auto placeAtDepth = [&](double depth) {
+      actor.bodies[0].setQToFitTransform(
+          state, Transform(heading, start + heading * Vec3(0, 0, pelvisOrigin[2]) - Vec3(0, 0, lowest + depth)));
+      system_.realize(state, Stage::Dynamics);
+    };
+    const double weight = actor.mass * 9.80665;
+    std::vector<Vec3> forces;
+    double shallow = 0, deep = kMaxSettleDepth;
+    for (int iteration = 0; iteration < 40; ++iteration) {
+      const double depth = 0.5 * (shallow + deep);
+      placeAtDepth(depth);
+      contactForces(state, actor, forces);
+      double support = 0;
+      for (const Vec3& f : forces) support += f[2];
+      (support < weight ? shallow : deep) = depth;
+    }
+    placeAtDepth(0.5 * (shallow + deep));
     // A shot may start its athlete already moving (the runner's estimated initial conditions).
     if (shotActor.startSpeed != 0) actor.bodies[0].setUToFitLinearVelocity(state, heading * Vec3(shotActor.startSpeed, 0, 0));
   }
