@@ -69,7 +69,8 @@ TEST(SimCacheH5py, OpensWithH5py) {
       "f = h5py.File('" + cache + "', 'r')\n"
       "a = f['actors/anna']\n"
       "print(int(f.attrs['format_version']), f['time'].shape, a['com'].shape, a['bodies/pelvis/orientation'].shape)\n"
-      "print(a['com'].attrs['units'], float(a.attrs['mass']))\n"
+      "units = a['com'].attrs['units']\n"
+      "print(units.decode() if isinstance(units, bytes) else units, float(a.attrs['mass']))\n"
       "print(a['joints/knee_l/torque'][4, 0], a['events'][0]['to'].decode())\n",
       exitCode);
   fs::remove(cache);

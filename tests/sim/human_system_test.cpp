@@ -120,9 +120,11 @@ TEST_P(HumanSystem, InitialStateHasTheFeetOnTheGround) {
         EXPECT_LT(z, 0.003) << contact.name;
     }
   }
-  EXPECT_NEAR(lowest, 0.0, 1e-9);
+  // Pressed a few mm into the compliant ground, as far as the body's weight presses it.
+  EXPECT_LT(lowest, 0.0);
+  EXPECT_GT(lowest, -0.01);
   ASSERT_EQ(lowestPerFoot.size(), 2u);
-  for (const auto& [segment, z] : lowestPerFoot) EXPECT_NEAR(z, 0.0, 1e-3) << actor.description.segments[segment].name;
+  for (const auto& [segment, z] : lowestPerFoot) EXPECT_NEAR(z, lowest, 1e-3) << actor.description.segments[segment].name;
   EXPECT_GT(lowestNonFoot, 0.3);  // hands, knees, buttocks well clear of the ground
   // Upright: the pelvis at about its reference height, over the shot's start position.
   const Vec3 pelvis = actor.bodies[0].getBodyOriginLocation(state);
@@ -237,7 +239,7 @@ TEST_P(HumanSystem, DisturbanceOnlyDuringItsWindow) {
 }
 
 // At rest on the ground, before anything moves, the ground carries about the body weight.
-TEST_P(HumanSystem, ContactForcesAtRestAreSmallAndUpward) {
+TEST_P(HumanSystem, ContactForcesAtRestCarryTheWeightThroughTheFeet) {
   Built built(GetParam());
   ActorModel& actor = built.actor();
   State state = built.system->makeInitialState();
@@ -245,22 +247,18 @@ TEST_P(HumanSystem, ContactForcesAtRestAreSmallAndUpward) {
   std::vector<Vec3> forces;
   built.system->contactForces(state, actor, forces);
   ASSERT_EQ(forces.size(), actor.contacts.size());
-  // Spheres exactly touching: no penetration, so no force yet (nothing pushes up the athlete).
+  // The start pose is pressed into the ground until the contacts carry the body's weight, and
+  // only the feet touch; every contact pushes up.
   Vec3 total(0);
-  for (const Vec3& f : forces) total += f;
-  EXPECT_LT(total.norm(), 1.0) << total;
-  // Pressed 1 mm into the ground, the feet push up, and only the feet.
-  actor.bodies[0].setQToFitTranslation(state, actor.bodies[0].getBodyOriginLocation(state) - Vec3(0, 0, 0.001));
-  built.system->system().realize(state, Stage::Dynamics);
-  built.system->contactForces(state, actor, forces);
-  total = Vec3(0);
   for (std::size_t c = 0; c < forces.size(); ++c) {
     total += forces[c];
     const bool isFoot = std::count(actor.footSegments.begin(), actor.footSegments.end(), actor.contacts[c].segment) > 0;
     if (!isFoot) EXPECT_EQ(forces[c].norm(), 0.0) << actor.contacts[c].name;
     EXPECT_GE(forces[c][2], 0.0) << actor.contacts[c].name;
   }
-  EXPECT_GT(total[2], 10.0) << total;
+  const double weight = actor.mass * 9.80665;
+  EXPECT_NEAR(total[2], weight, 1e-3 * weight) << total;
+  EXPECT_LT(std::hypot(total[0], total[1]), 0.01 * weight) << total;
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, HumanSystem, ::testing::Values("woman", "man"),
