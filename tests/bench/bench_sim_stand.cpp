@@ -40,8 +40,10 @@ class HoldStartPose : public athletics::sim::ActorController {
 };
 
 // Steps the shot's system with the pipeline's integrator settings and no controller.
-double bareSimbodySeconds(const athletics::Shot& shot, const std::string& root, double& simulated) {
+double bareSimbodySeconds(const athletics::Shot& shot, const std::string& root, double& simulated, double& loadSeconds) {
+  const Clock::time_point loadBegin = Clock::now();
   athletics::sim::ShotSystem system(shot, root);
+  loadSeconds = seconds(loadBegin);
   SimTK::State state = system.makeInitialState();
   system.system().realize(state, SimTK::Stage::Velocity);
   for (athletics::sim::ActorModel& actor : system.actors()) {
@@ -76,14 +78,16 @@ int main(int argc, char** argv) {
   const std::string root = ATHLETICS_SOURCE_DIR;
   const athletics::Shot shot = athletics::loadShot(shotPath, root);
 
-  double bestStage = 1e30, bestBare = 1e30, bareSimulated = 0;
+  double bestStage = 1e30, bestBare = 1e30, bestLoad = 1e30, bareSimulated = 0;
   for (int r = 0; r < repeat; ++r) {
     athletics::SimConfig config;
     config.projectRoot = root;
     const Clock::time_point begin = Clock::now();
     const athletics::SimRecording recording = athletics::runSimulation(shot, config);
     bestStage = std::min(bestStage, seconds(begin));
-    bestBare = std::min(bestBare, bareSimbodySeconds(shot, root, bareSimulated));
+    double load = 0;
+    bestBare = std::min(bestBare, bareSimbodySeconds(shot, root, bareSimulated, load));
+    bestLoad = std::min(bestLoad, load);
   }
   const double duration = shot.duration();
   std::printf("shot %s: %.2f s simulated, best of %d runs\n", shot.name.c_str(), duration, repeat);
@@ -91,6 +95,9 @@ int main(int argc, char** argv) {
               duration / bestStage);
   std::printf("  bare Simbody (same system and integrator):   %7.3f s wall  %6.2fx real time (%.2f s reached)\n", bestBare,
               bareSimulated / bestBare, bareSimulated);
-  std::printf("  pipeline overhead: %.2fx the bare Simbody cost (target <= 1.3)\n", bestStage / bestBare);
+  std::printf("  of which building the system (meshes, mass properties): %.3f s; stage without it: %.2fx real time\n",
+              bestLoad, duration / (bestStage - bestLoad));
+  std::printf("  pipeline overhead: %.2fx the bare Simbody cost (target <= 1.3); without the model load %.2fx\n",
+              bestStage / bestBare, (bestStage - bestLoad) / bestBare);
   return 0;
 }
