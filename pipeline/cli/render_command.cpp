@@ -10,6 +10,7 @@
 #include "athletics/errors.hpp"
 #include "athletics/render.hpp"
 #include "athletics/shot.hpp"
+#include "arguments.hpp"
 #include "commands.hpp"
 
 namespace athletics::cli {
@@ -58,75 +59,52 @@ const char* kPreviewUsage =
     "  --root DIR         project root holding assets/ (default: $ATHLETICS_ROOT, else the source tree)\n"
     "  --help             print this and exit\n";
 
-int badArguments(const std::string& what, const char* command = "render", const char* usage = kRenderUsage) {
-  std::fprintf(stderr, "athletics %s: %s\n\n%s", command, what.c_str(), usage);
-  return kExitBadInput;
-}
-
-bool parseInt(const std::string& text, int& value) {
-  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) return false;
-  value = std::stoi(text);
-  return true;
-}
+constexpr int kMaxWholeNumber = 999999999;
 
 bool parseResolution(const std::string& text, int& width, int& height) {
   const size_t x = text.find('x');
-  return x != std::string::npos && parseInt(text.substr(0, x), width) && parseInt(text.substr(x + 1), height) &&
-         width >= 1 && width <= 8192 && height >= 1 && height <= 8192;
+  return x != std::string::npos && parseWholeNumber(text.substr(0, x), 1, 8192, width) &&
+         parseWholeNumber(text.substr(x + 1), 1, 8192, height);
 }
 
 bool parseFrames(const std::string& text, int& first, int& last) {
   const size_t dash = text.find('-');
-  if (dash == std::string::npos) return parseInt(text, first) && parseInt(text, last);
-  return parseInt(text.substr(0, dash), first) && parseInt(text.substr(dash + 1), last) && first <= last;
+  if (dash == std::string::npos)
+    return parseWholeNumber(text, 0, kMaxWholeNumber, first) && parseWholeNumber(text, 0, kMaxWholeNumber, last);
+  return parseWholeNumber(text.substr(0, dash), 0, kMaxWholeNumber, first) &&
+         parseWholeNumber(text.substr(dash + 1), 0, kMaxWholeNumber, last) && first <= last;
+}
+
+// --frames A-B (or N) into first/last; the option's other checks stay with the stage.
+void readFrames(const Arguments& arguments, int& first, int& last) {
+  if (!arguments.has("--frames")) return;
+  const std::string value = arguments.value("--frames");
+  if (!parseFrames(value, first, last)) arguments.fail("--frames takes A-B or N (whole frame numbers), not '" + value + "'");
 }
 
 }  // namespace
 
 int runRender(const std::vector<std::string>& args) {
-  std::string shotPath, root = defaultProjectRoot();
+  const CommandSpec spec{"render",
+                         kRenderUsage,
+                         {{"-o", "--output"}, {"--root"}, {"--sim"}, {"--frames"}, {"--threads"}, {"--resolution"}, {"--samples"}},
+                         {"--force", "--quiet"}};
+  const Arguments arguments(args, spec);
+  if (arguments.help()) return kExitOk;
+  const std::string& shotPath = arguments.shot();
+  const std::string root = arguments.value("--root", defaultProjectRoot());
   RenderConfig config;
-  bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kRenderUsage, stdout);
-      return kExitOk;
-    }
-    if (arg == "-o" || arg == "--output" || arg == "--root" || arg == "--sim" || arg == "--frames" ||
-        arg == "--threads" || arg == "--resolution" || arg == "--samples") {
-      if (i + 1 == args.size()) return badArguments(arg + " needs a value");
-      const std::string& value = args[++i];
-      if (arg == "--root") root = value;
-      else if (arg == "--sim") config.simCachePath = value;
-      else if (arg == "--frames") {
-        if (!parseFrames(value, config.firstFrame, config.lastFrame))
-          return badArguments("--frames takes A-B or N (whole frame numbers), not '" + value + "'");
-      } else if (arg == "--threads") {
-        if (!parseInt(value, config.threads) || config.threads < 1 || config.threads > 1024)
-          return badArguments("--threads takes a whole number 1-1024, not '" + value + "'");
-      } else if (arg == "--resolution") {
-        if (!parseResolution(value, config.width, config.height))
-          return badArguments("--resolution takes WxH, each 1-8192 px (e.g. 320x180), not '" + value + "'");
-      } else if (arg == "--samples") {
-        if (!parseInt(value, config.samplesPerPixel) || config.samplesPerPixel < 1 || config.samplesPerPixel > 4096)
-          return badArguments("--samples takes a whole number 1-4096, not '" + value + "'");
-      } else config.outputDir = value;
-    } else if (arg == "--force") {
-      config.force = true;
-    } else if (arg == "--quiet") {
-      quiet = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return badArguments("unknown option '" + arg + "'");
-    } else if (shotPath.empty()) {
-      shotPath = arg;
-    } else {
-      return badArguments("one shot at a time (got '" + shotPath + "' and '" + arg + "')");
-    }
-  }
-  if (shotPath.empty()) return badArguments("no shot given");
-  if (config.simCachePath.empty()) return badArguments("no sim cache given (--sim cache/SHOT/sim.h5)");
-  if (config.outputDir.empty()) return badArguments("no output folder given (-o renders/SHOT/)");
+  config.simCachePath = arguments.required("--sim", "--sim cache/SHOT/sim.h5");
+  config.outputDir = arguments.required("-o", "-o renders/SHOT/");
+  config.force = arguments.has("--force");
+  const bool quiet = arguments.has("--quiet");
+  readFrames(arguments, config.firstFrame, config.lastFrame);
+  if (arguments.has("--threads") && !parseWholeNumber(arguments.value("--threads"), 1, 1024, config.threads))
+    arguments.fail("--threads takes a whole number 1-1024, not '" + arguments.value("--threads") + "'");
+  if (arguments.has("--resolution") && !parseResolution(arguments.value("--resolution"), config.width, config.height))
+    arguments.fail("--resolution takes WxH, each 1-8192 px (e.g. 320x180), not '" + arguments.value("--resolution") + "'");
+  if (arguments.has("--samples") && !parseWholeNumber(arguments.value("--samples"), 1, 4096, config.samplesPerPixel))
+    arguments.fail("--samples takes a whole number 1-4096, not '" + arguments.value("--samples") + "'");
 
   const Shot shot = loadShot(shotPath, root);
   config.projectRoot = root;
@@ -152,52 +130,32 @@ int runRender(const std::vector<std::string>& args) {
 }
 
 int runPreview(const std::vector<std::string>& args) {
-  std::string shotPath, root = defaultProjectRoot();
+  const CommandSpec spec{"preview",
+                         kPreviewUsage,
+                         {{"-i", "--input"}, {"-o", "--output"}, {"--root"}, {"--frames"}, {"--exposure"}, {"--columns"}, {"--thumbnail"}},
+                         {"--no-mp4", "--quiet"}};
+  const Arguments arguments(args, spec);
+  if (arguments.help()) return kExitOk;
+  const std::string& shotPath = arguments.shot();
+  const std::string root = arguments.value("--root", defaultProjectRoot());
   PreviewConfig config;
-  bool quiet = false;
-  const auto bad = [](const std::string& what) { return badArguments(what, "preview", kPreviewUsage); };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kPreviewUsage, stdout);
-      return kExitOk;
-    }
-    if (arg == "-i" || arg == "--input" || arg == "-o" || arg == "--output" || arg == "--root" || arg == "--frames" ||
-        arg == "--exposure" || arg == "--columns" || arg == "--thumbnail") {
-      if (i + 1 == args.size()) return bad(arg + " needs a value");
-      const std::string& value = args[++i];
-      if (arg == "-i" || arg == "--input") config.framesDir = value;
-      else if (arg == "-o" || arg == "--output") config.outputDir = value;
-      else if (arg == "--root") root = value;
-      else if (arg == "--frames") {
-        if (!parseFrames(value, config.firstFrame, config.lastFrame))
-          return bad("--frames takes A-B or N (whole frame numbers), not '" + value + "'");
-      } else if (arg == "--exposure") {
-        char* end = nullptr;
-        config.exposureEv = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end || !std::isfinite(config.exposureEv) || std::fabs(config.exposureEv) > 20)
-          return bad("--exposure takes a number of stops from -20 to 20, not '" + value + "'");
-      } else if (arg == "--columns") {
-        if (!parseInt(value, config.sheetColumns) || config.sheetColumns < 1 || config.sheetColumns > 100)
-          return bad("--columns takes a whole number 1-100, not '" + value + "'");
-      } else if (!parseInt(value, config.thumbnailWidth) || config.thumbnailWidth < 8 || config.thumbnailWidth > 1024) {
-        return bad("--thumbnail takes a width of 8-1024 px, not '" + value + "'");
-      }
-    } else if (arg == "--no-mp4") {
-      config.mp4 = false;
-    } else if (arg == "--quiet") {
-      quiet = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return bad("unknown option '" + arg + "'");
-    } else if (shotPath.empty()) {
-      shotPath = arg;
-    } else {
-      return bad("one shot at a time (got '" + shotPath + "' and '" + arg + "')");
-    }
+  config.framesDir = arguments.required("-i", "-i renders/SHOT/");
+  config.outputDir = arguments.required("-o", "-o renders/SHOT/preview/");
+  config.mp4 = !arguments.has("--no-mp4");
+  const bool quiet = arguments.has("--quiet");
+  readFrames(arguments, config.firstFrame, config.lastFrame);
+  if (arguments.has("--exposure")) {
+    const std::string value = arguments.value("--exposure");
+    char* end = nullptr;
+    config.exposureEv = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end || !std::isfinite(config.exposureEv) || std::fabs(config.exposureEv) > 20)
+      arguments.fail("--exposure takes a number of stops from -20 to 20, not '" + value + "'");
   }
-  if (shotPath.empty()) return bad("no shot given");
-  if (config.framesDir.empty()) return bad("no frames folder given (-i renders/SHOT/)");
-  if (config.outputDir.empty()) return bad("no output folder given (-o renders/SHOT/preview/)");
+  if (arguments.has("--columns") && !parseWholeNumber(arguments.value("--columns"), 1, 100, config.sheetColumns))
+    arguments.fail("--columns takes a whole number 1-100, not '" + arguments.value("--columns") + "'");
+  if (arguments.has("--thumbnail") && !parseWholeNumber(arguments.value("--thumbnail"), 8, 1024, config.thumbnailWidth))
+    arguments.fail("--thumbnail takes a width of 8-1024 px, not '" + arguments.value("--thumbnail") + "'");
+
   const Shot shot = loadShot(shotPath, root);
   config.log = [&](const std::string& line) {
     if (!quiet) std::fprintf(stderr, "preview %s: %s\n", shot.name.c_str(), line.c_str());

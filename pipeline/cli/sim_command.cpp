@@ -10,13 +10,14 @@
 #include "athletics/shot.hpp"
 #include "athletics/sim.hpp"
 #include "athletics/sim_cache.hpp"
+#include "arguments.hpp"
 #include "commands.hpp"
 
 namespace athletics::cli {
 namespace {
 
 const char* kSimUsage =
-    "usage: athletics sim SHOT.yaml -o CACHE.h5 [--force] [--quiet] [--root DIR]\n"
+    "usage: athletics sim SHOT.yaml -o CACHE.h5 [--force] [--quiet] [--failed FILE] [--root DIR]\n"
     "\n"
     "Simulates the shot's athletes (Simbody) and writes the sim cache (docs/sim-cache.md).\n"
     "If CACHE.h5 already holds a valid result for the same inputs (the sim part of the shot,\n"
@@ -32,11 +33,6 @@ const char* kSimUsage =
     "                     source tree this program was built from)\n"
     "  --help             print this and exit\n";
 
-int badArguments(const std::string& what) {
-  std::fprintf(stderr, "athletics sim: %s\n\n%s", what.c_str(), kSimUsage);
-  return kExitBadInput;
-}
-
 // A cache is reused only if it is ours, current, for these inputs and intact.
 bool cacheIsCurrent(const std::string& path, const std::string& inputHash) {
   SimCacheHeader header;
@@ -47,31 +43,14 @@ bool cacheIsCurrent(const std::string& path, const std::string& inputHash) {
 }  // namespace
 
 int runSim(const std::vector<std::string>& args) {
-  std::string shotPath, output, failedOutput, root = defaultProjectRoot();
-  bool force = false, quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kSimUsage, stdout);
-      return kExitOk;
-    }
-    if (arg == "-o" || arg == "--output" || arg == "--root" || arg == "--failed") {
-      if (i + 1 == args.size()) return badArguments(arg + " needs a value");
-      (arg == "--root" ? root : arg == "--failed" ? failedOutput : output) = args[++i];
-    } else if (arg == "--force") {
-      force = true;
-    } else if (arg == "--quiet") {
-      quiet = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return badArguments("unknown option '" + arg + "'");
-    } else if (shotPath.empty()) {
-      shotPath = arg;
-    } else {
-      return badArguments("one shot at a time (got '" + shotPath + "' and '" + arg + "')");
-    }
-  }
-  if (shotPath.empty()) return badArguments("no shot given");
-  if (output.empty()) return badArguments("no output given (-o cache/SHOT/sim.h5)");
+  const CommandSpec spec{"sim", kSimUsage, {{"-o", "--output"}, {"--root"}, {"--failed"}}, {"--force", "--quiet"}};
+  const Arguments arguments(args, spec);
+  if (arguments.help()) return kExitOk;
+  const std::string& shotPath = arguments.shot();
+  const std::string output = arguments.required("-o", "-o cache/SHOT/sim.h5");
+  const std::string failedOutput = arguments.value("--failed");
+  const std::string root = arguments.value("--root", defaultProjectRoot());
+  const bool force = arguments.has("--force"), quiet = arguments.has("--quiet");
 
   const Shot shot = loadShot(shotPath, root);
   const std::string inputHash = simInputHash(shot, root);
