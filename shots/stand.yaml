@@ -8,7 +8,7 @@ fps: 24
 
 environment:
   ground:                    # compliant contact (Hunt–Crossley): the defaults, spelt out
-    stiffness: 1.0e6         # N/m^1.5
+    stiffness: 1.0e6         # Pa: the ground's plane-strain modulus (Hertz contact)
     dissipation: 1.0         # s/m
     static_friction: 0.9
     dynamic_friction: 0.8    # ≤ static_friction

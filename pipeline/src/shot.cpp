@@ -431,6 +431,20 @@ class Assets {
     }
     return it->second;
   }
+  // The keys of `configurations:` in assets/models/configurations.yaml (none if it is absent).
+  const std::vector<std::string>& configurations() {
+    if (!configurationsRead_) {
+      configurationsRead_ = true;
+      const fs::path file = root_ / "assets/models/configurations.yaml";
+      if (fs::exists(file)) {
+        const YAML::Node doc = loadAssetYaml(file);
+        const YAML::Node list = doc.IsMap() ? doc["configurations"] : YAML::Node();
+        if (!list.IsMap()) throw InputError({file.string(), 1, 1}, "configurations", "expected a mapping of configuration names");
+        for (const auto& entry : list) configurations_.push_back(entry.first.Scalar());
+      }
+    }
+    return configurations_;
+  }
   // The keys of `poses:` in assets/behaviours/BEHAVIOUR.yaml.
   const std::vector<std::string>& poses(const std::string& behaviour) {
     auto [it, inserted] = poses_.try_emplace(behaviour);
@@ -449,6 +463,8 @@ class Assets {
   fs::path root_;
   std::map<std::string, std::vector<std::string>> segments_;
   std::map<std::string, std::vector<std::string>> poses_;
+  std::vector<std::string> configurations_;
+  bool configurationsRead_ = false;
 };
 
 // An asset path is relative to the project root and must stay inside assets/ after resolving
@@ -526,7 +542,7 @@ struct Loader {
     if (auto ground = m.get("ground")) {
       const Map g = ground->map({"stiffness", "dissipation", "static_friction", "dynamic_friction",
                                  "viscous_friction"});
-      if (auto v = g.get("stiffness")) env.groundStiffness = v->number(Range::between(1e4, 1e9, "N/m^1.5"));
+      if (auto v = g.get("stiffness")) env.groundStiffness = v->number(Range::between(1e4, 1e9, "Pa"));
       if (auto v = g.get("dissipation")) env.groundDissipation = v->number(Range::between(0, 10, "s/m"));
       if (auto v = g.get("static_friction")) env.staticFriction = v->number(Range::between(0, 3, ""));
       if (auto v = g.get("dynamic_friction")) env.dynamicFriction = v->number(Range::between(0, 3, ""));
@@ -600,7 +616,7 @@ struct Loader {
   }
 
   Actor readActor(const Value& item) {
-    const Map m = item.map({"name", "model", "behaviour", "start", "allow_fall", "choreography"});
+    const Map m = item.map({"name", "model", "configuration", "behaviour", "start", "allow_fall", "choreography"});
     Actor actor;
     const Value name = m.require("name");
     actor.name = name.identifier();
@@ -615,6 +631,7 @@ struct Loader {
       model.fail(unknownChoice("model", actor.model, assets.models()) +
                  " (a model is assets/models/NAME/model.yaml)");
     }
+    if (auto v = m.get("configuration")) actor.configuration = v->choice(assets.configurations(), "configuration");
     actor.behaviour = m.require("behaviour").choice(behaviourNames(), "behaviour");
     if (auto start = m.get("start")) {
       const Map s = start->map({"position", "heading", "speed"});
@@ -813,6 +830,7 @@ std::string simInputsCanonical(const Shot& shot) {
         << quoted(actor.behaviour) << " start " << exact(actor.startPosition) << " heading "
         << exact(actor.startHeadingRad) << " allow_fall " << (actor.allowFall ? 1 : 0);
     if (actor.startSpeed != 0) out << " speed " << exact(actor.startSpeed);  // absent: old hashes unchanged
+    if (!actor.configuration.empty()) out << " configuration " << quoted(actor.configuration);
     out << "\n";
     for (const ChoreographyKey& key : actor.choreography) {
       out << "  key " << exact(key.time) << " ramp " << exact(key.ramp);

@@ -230,10 +230,13 @@ std::string simInputHash(const Shot& shot, const std::string& projectRoot) {
     models.insert(actor.model);
     behaviours.insert(actor.behaviour);
   }
+  bool configured = false;
+  for (const Actor& actor : shot.actors) configured = configured || !actor.configuration.empty();
   for (const std::string& model : models) {
     for (const std::string& file : sim::modelSourceFiles(projectRoot + "/assets/models/" + model + "/model.yaml"))
       hasher.addFile(file);
   }
+  if (configured) hasher.addFile(projectRoot + "/assets/models/configurations.yaml");
   for (const std::string& behaviour : behaviours)
     for (const std::string& file : sim::behaviourDataFiles(behaviour, projectRoot)) hasher.addFile(file);
   return hasher.hexDigest();

@@ -217,7 +217,7 @@ TEST_F(ShotTest, OutOfRangeStatesRangeAndUnit) {
 
 TEST_F(ShotTest, OutOfRangeNested) {
   expectError(std::string(kMinimal) + "environment:\n  ground:\n    stiffness: 10\n", 13, 16,
-              "environment.ground.stiffness", "10 N/m^1.5 is out of range; allowed: 10000–1e9 N/m^1.5");
+              "environment.ground.stiffness", "10 Pa is out of range; allowed: 10000–1e9 Pa");
 }
 
 TEST_F(ShotTest, DynamicFrictionAboveStatic) {

@@ -24,7 +24,7 @@ struct Prop {
 
 struct Environment {
   // Compliant ground (Hunt–Crossley, see sim/README.md).
-  double groundStiffness = 1e6;      // N/m^(3/2)  plain-strain modulus-like stiffness
+  double groundStiffness = 1e6;      // Pa         plane-strain modulus of the Hertz contact
   double groundDissipation = 1.0;    // s/m        Hunt–Crossley dissipation
   double staticFriction = 0.9;       // unitless
   double dynamicFriction = 0.8;      // unitless
@@ -46,6 +46,7 @@ struct Actor {
   std::string name;
   std::string model;             // "man" or "woman": assets/models/MODEL/model.yaml
   std::string behaviour;         // "stand" (more behaviours come with their issues)
+  std::string configuration;     // "" (the whole model) or a name in assets/models/configurations.yaml
   Vec3 startPosition{0, 0, 0};   // metres; the pelvis's ground projection at t = 0 (z ignored)
   double startHeadingRad = 0;    // facing direction about world Z, 0 = +X
   double startSpeed = 0;         // m/s along the heading at t = 0 (run: start already running)

@@ -144,6 +144,8 @@ void ShotSystem::addActor(const Actor& actor, const std::string& projectRoot, in
   ActorModel model;
   model.actor = &actor;
   model.description = loadModelDescription(projectRoot + "/assets/models/" + actor.model + "/model.yaml");
+  if (!actor.configuration.empty())
+    applyConfiguration(model.description, projectRoot + "/assets/models/configurations.yaml", actor.configuration);
   const ModelDescription& description = model.description;
   const std::string& file = description.file;
   model.mass = description.totalMass;
@@ -167,6 +169,11 @@ void ShotSystem::addActor(const Actor& actor, const std::string& projectRoot, in
     }
     const JointDescription& joint = segment.joint;
     MobilizedBody& parent = model.bodies[segment.parent];
+    if (joint.dofs.empty()) {  // welded by the configuration: part of its parent
+      const Transform X_PF(Rotation(), origin - model.bodyOriginInModel[segment.parent]);
+      model.bodies.push_back(MobilizedBody::Weld(parent, X_PF, body, Transform()));
+      continue;
+    }
     const Rotation R = mobilizerAxes(joint, file);
     const Transform X_PF(R, origin - model.bodyOriginInModel[segment.parent]);
     const Transform X_BM(R, Vec3(0));

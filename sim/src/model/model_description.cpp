@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -106,6 +107,12 @@ int ModelDescription::segmentIndex(const std::string& segmentName) const {
   return -1;
 }
 
+int ModelDescription::segmentCount() const {
+  int count = 0;
+  for (const SegmentDescription& segment : segments) count += segment.welded ? 0 : 1;
+  return count;
+}
+
 int ModelDescription::dofCount() const {
   int count = 0;
   for (const SegmentDescription& segment : segments) count += static_cast<int>(segment.joint.dofs.size());
@@ -185,6 +192,47 @@ ModelDescription loadModelDescription(const std::string& modelYamlPath) {
     model.contacts.push_back(sphere);
   }
   return model;
+}
+
+void applyConfiguration(ModelDescription& model, const std::string& configurationsYamlPath, const std::string& name) {
+  const Reader reader{configurationsYamlPath};
+  const YAML::Node root = loadModelYaml(configurationsYamlPath);
+  const YAML::Node all = reader.require(root, "configurations", "");
+  const YAML::Node configuration = all[name];
+  if (!configuration) reader.fail(all, "configurations", "no configuration '" + name + "'");
+  const std::string path = "configurations." + name;
+  const auto segmentNamed = [&](const YAML::Node& node, const std::string& where) {
+    const int index = model.segmentIndex(node.as<std::string>());
+    if (index < 0)
+      reader.fail(node, where, "model '" + model.name + "' has no segment '" + node.as<std::string>() + "', which the " + name +
+                                   " configuration needs");
+    return index;
+  };
+  for (const YAML::Node& segment : configuration["requires"]) segmentNamed(segment, path + ".requires");
+  for (const YAML::Node& segment : configuration["weld"]) {
+    const int index = model.segmentIndex(segment.as<std::string>());
+    if (index <= 0) continue;  // a model without this segment already has it merged
+    model.segments[index].welded = true;
+    model.segments[index].joint.dofs.clear();
+  }
+  for (const auto& entry : configuration["keep"]) {
+    const std::string jointName = entry.first.as<std::string>();
+    JointDescription* joint = nullptr;
+    for (SegmentDescription& segment : model.segments)
+      if (segment.joint.name == jointName) joint = &segment.joint;
+    if (!joint) reader.fail(entry.first, path + ".keep", "model '" + model.name + "' has no joint '" + jointName + "'");
+    std::vector<DofDescription> kept;
+    for (const YAML::Node& dofName : entry.second) {
+      const auto found = std::find_if(joint->dofs.begin(), joint->dofs.end(),
+                                      [&](const DofDescription& dof) { return dof.name == dofName.as<std::string>(); });
+      if (found == joint->dofs.end())
+        reader.fail(dofName, path + ".keep." + jointName, "joint '" + jointName + "' has no DOF '" + dofName.as<std::string>() + "'");
+      kept.push_back(*found);
+    }
+    joint->dofs = kept;
+  }
+  model.configuration = name;
+  model.sourceFiles.push_back(std::filesystem::absolute(configurationsYamlPath).string());
 }
 
 }  // namespace athletics::sim

@@ -35,6 +35,7 @@ struct SegmentDescription {
   double density = 1000;       // kg/m³
   int parent = -1;             // index into segments; -1 for the root
   JointDescription joint;      // empty for the root
+  bool welded = false;         // rigidly fixed to its parent by the configuration (no DOF)
   MassProperties massProperties;  // computed from the mesh (Mirtich 1996) at load time
 };
 
@@ -53,8 +54,10 @@ struct ModelDescription {
   std::vector<ContactSphere> contacts;
   double totalMass = 0;        // kg, from the meshes
 
+  std::string configuration;   // "" = the whole model
   int segmentIndex(const std::string& name) const;  // -1 if absent
   int dofCount() const;
+  int segmentCount() const;    // segments that move on their own (welded ones are part of their parent)
 };
 
 // The files a model consists of (model.yaml, then each segment's mesh), read without loading
@@ -64,5 +67,11 @@ std::vector<std::string> modelSourceFiles(const std::string& modelYamlPath);
 // Loads model.yaml and every mesh it names; computes each segment's mass properties.
 // Throws InputError (file:line:col) on anything malformed.
 ModelDescription loadModelDescription(const std::string& modelYamlPath);
+
+// Restricts a model to one of the controlled-DOF configurations of the paper's Figure 2
+// (runner, gymnast, bicyclist) listed in assets/models/configurations.yaml: locks the DOF a
+// joint does not keep and welds the segments the configuration merges into their parents.
+// Throws InputError for an unknown configuration or one the model cannot take.
+void applyConfiguration(ModelDescription& model, const std::string& configurationsYamlPath, const std::string& name);
 
 }  // namespace athletics::sim
