@@ -85,6 +85,18 @@ TEST_F(SimCommand, SecondRunReusesTheCacheAndSaysSo) {
   EXPECT_EQ(readBytes(cache_), first);
 }
 
+// Not a terminal (popen): plain progress lines with simulated time, real-time factor and ETA.
+TEST_F(SimCommand, ReportsProgressInPlainLinesWhenNotOnATerminal) {
+  writeShot(shortShot());
+  const CommandRun result = run("sim " + shot_ + " -o " + cache_ + " --root " + kSource);
+  ASSERT_EQ(result.exitCode, 0) << result.out;
+  EXPECT_NE(result.out.find("sim quick: "), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("s simulated"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("x real time, ETA"), std::string::npos) << result.out;
+  EXPECT_EQ(result.out.find('\r'), std::string::npos) << "no bar redraws in a log";
+  EXPECT_NE(result.out.find("wrote " + cache_), std::string::npos) << result.out;
+}
+
 TEST_F(SimCommand, CorruptCacheIsRebuiltNotUsed) {
   writeShot(shortShot());
   ASSERT_EQ(sim().exitCode, 0);
