@@ -109,11 +109,12 @@ V3 Integrator::direct(const Hit& hit, V3 wo, float time, const PixelSampler& sam
 }
 
 V3 Integrator::radiance(V3 origin, V3 direction, float time, const PixelSampler& sampler, uint32_t index,
-                        bool& hitAny, uint64_t& rays) const {
+                        bool& hitAny, uint64_t& rays, Hit* firstHit) const {
   Hit hit;
   ++rays;
   hitAny = scene_.intersect(origin, direction, time, hit);
   if (!hitAny) return background_;
+  if (firstHit) *firstHit = hit;
   V3 total, throughput{1, 1, 1};
   // Per vertex: one 2-D dimension per light, one per light for a sky's glossy sample, one bounce.
   const uint32_t stride = 2 * uint32_t(lights_.size()) + 1;
@@ -144,9 +145,15 @@ V3 Integrator::radiance(V3 origin, V3 direction, float time, const PixelSampler&
 
 PixelResult Integrator::pixel(int x, int y) const {
   PixelResult result;
-  const PixelSampler sampler(x, y, settings_.frame);
+  const uint32_t stride = 2 * uint32_t(lights_.size()) + 1;
+  const PixelSampler sampler(x, y, settings_.frame,
+                             kFirstVertexDimension + uint32_t(settings_.maxBounces + 1) * stride);
   const int spp = std::max(1, settings_.samplesPerPixel);
   int hits = 0;
+  // The data channels come from the first camera sample's own primary hit (no extra ray):
+  // one sample, so ids, depths and normals are never blends of two objects.
+  Hit first;
+  bool firstHit = false;
   for (int i = 0; i < spp; ++i) {
     const Sample2 p = sampler.get(uint32_t(i), kPixelDimension);
     const Sample2 lens = sampler.get(uint32_t(i), kLensDimension);
@@ -154,22 +161,17 @@ PixelResult Integrator::pixel(int x, int y) const {
     V3 origin, direction;
     lens_.ray(float(x) + 0.5f + tent(p.u), float(y) + 0.5f + tent(p.v), lens.u, lens.v, origin, direction);
     bool hitAny = false;
-    result.rgb += radiance(origin, direction, time, sampler, uint32_t(i), hitAny, result.rays);
+    result.rgb += radiance(origin, direction, time, sampler, uint32_t(i), hitAny, result.rays, i == 0 ? &first : nullptr);
+    if (i == 0) firstHit = hitAny;
     hits += hitAny;
   }
   result.rgb = result.rgb / float(spp);
   result.alpha = float(hits) / float(spp);
-
-  // Data channels come from one unjittered ray, so ids, depths and normals are never blends.
-  V3 origin, direction;
-  lens_.ray(float(x) + 0.5f, float(y) + 0.5f, 0.5f, 0.5f, origin, direction);
-  Hit hit;
-  ++result.rays;
-  if (scene_.intersect(lens_.position(), direction, 0, hit)) {
-    result.depth = dot(hit.position - lens_.position(), lens_.forward());
-    result.normal = hit.shadingNormal;
-    result.position = hit.position;
-    result.id = uint32_t(hit.object + 1);
+  if (firstHit) {
+    result.depth = dot(first.position - lens_.position(), lens_.forward());
+    result.normal = first.shadingNormal;
+    result.position = first.position;
+    result.id = uint32_t(first.object + 1);
   } else {
     result.depth = std::numeric_limits<float>::infinity();
   }

@@ -25,7 +25,7 @@ struct IntegratorSettings {
 struct PixelResult {
   V3 rgb;                         // linear radiance, filtered mean over the samples
   float alpha = 0;                // fraction of samples that hit geometry
-  // From one ray through the pixel centre and the lens centre at shutter open:
+  // From the first camera sample's primary hit (its jittered position, lens point and time):
   float depth = 0;                // distance along the camera axis, m; +inf where nothing is hit
   V3 normal, position;            // world; 0 where nothing is hit
   uint32_t id = 0;                // object index + 1; 0 = nothing
@@ -39,8 +39,9 @@ class Integrator {
   PixelResult pixel(int x, int y) const;
 
  private:
+  // `firstHit`, when given, receives the primary hit (as found, before two-sided flipping).
   V3 radiance(V3 origin, V3 direction, float time, const class PixelSampler& sampler, uint32_t index, bool& hitAny,
-              uint64_t& rays) const;
+              uint64_t& rays, Hit* firstHit) const;
   V3 direct(const Hit& hit, V3 wo, float time, const PixelSampler& sampler, uint32_t index, uint32_t dimension,
             uint64_t& rays) const;
   const Scene& scene_;

@@ -100,6 +100,7 @@ int Scene::addObject(SceneObject object) {
   // Geometry ids are assigned in attach order starting at 0: id = object index.
   rtcAttachGeometryByID(top_, instance, unsigned(objects_.size() - 1));
   instances_.push_back(instance);
+  placements_.emplace_back();
   placeInstance(int(objects_.size()) - 1);
   return int(objects_.size()) - 1;
 }
@@ -113,7 +114,19 @@ void Scene::setPose(int object, const Rigid& open, const Rigid& close) {
 void Scene::placeInstance(int object) {
   const SceneObject& o = objects_[object];
   RTCGeometry instance = instances_[object];
-  if (samePose(o.open, o.close)) {
+  Placement& placement = placements_[object];
+  placement.moving = !samePose(o.open, o.close);
+  for (int c = 0; c < 3; ++c) {
+    D3 e{0, 0, 0};
+    e[c] = 1;
+    const D3 col = rotate(o.open.rotation, e);
+    for (int r = 0; r < 3; ++r) {
+      placement.linear[3 * r + c] = float(col[r] * o.open.scale[c]);
+      placement.normal[3 * r + c] = float(col[r] / o.open.scale[c]);
+    }
+    placement.translation[c] = float(o.open.translation[c]);
+  }
+  if (!placement.moving) {
     rtcSetGeometryTimeStepCount(instance, 1);
     const std::array<float, 12> m = o.open.matrix();
     rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
@@ -162,16 +175,30 @@ bool Scene::intersect(V3 origin, V3 direction, float time, Hit& hit, float maxDi
   const RenderMesh& mesh = meshes_[o.prototype];
   const auto& tri = mesh.triangles[rh.hit.primID];
   const float u = rh.hit.u, v = rh.hit.v;
-  // The same pose Embree used for this ray's time (slerp, like its quaternion motion blur).
-  const Rigid pose = samePose(o.open, o.close) ? o.open : interpolate(o.open, o.close, time);
   const V3 n = mesh.normals[tri[0]] * (1 - u - v) + mesh.normals[tri[1]] * u + mesh.normals[tri[2]] * v;
   const V3 a = mesh.positions[tri[0]], b = mesh.positions[tri[1]], c = mesh.positions[tri[2]];
-  hit.object = object;
-  hit.distance = rh.ray.tfar;
-  hit.geometricNormal = pose.applyNormal(cross(b - a, c - a));
-  hit.shadingNormal = pose.applyNormal(n);
+  const V3 ng = cross(b - a, c - a);
   // World position from the barycentrics in object space: more precise than o + t·d far away.
   const V3 local = a * (1 - u - v) + b * u + c * v;
+  hit.object = object;
+  hit.distance = rh.ray.tfar;
+  const Placement& placement = placements_[object];
+  if (!placement.moving) {
+    const float* m = placement.normal;
+    const auto mul = [](const float* m, V3 x) {
+      return V3{m[0] * x.x + m[1] * x.y + m[2] * x.z, m[3] * x.x + m[4] * x.y + m[5] * x.z,
+                m[6] * x.x + m[7] * x.y + m[8] * x.z};
+    };
+    hit.geometricNormal = normalize(mul(m, ng));
+    hit.shadingNormal = normalize(mul(m, n));
+    const V3 p = mul(placement.linear, local);
+    hit.position = V3{p.x + placement.translation[0], p.y + placement.translation[1], p.z + placement.translation[2]};
+    return true;
+  }
+  // The same pose Embree used for this ray's time (slerp, like its quaternion motion blur).
+  const Rigid pose = interpolate(o.open, o.close, time);
+  hit.geometricNormal = pose.applyNormal(ng);
+  hit.shadingNormal = pose.applyNormal(n);
   hit.position = toV3(pose.apply({local.x, local.y, local.z}));
   return true;
 }

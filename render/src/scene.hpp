@@ -53,6 +53,15 @@ class Scene {
 
  private:
   void placeInstance(int object);
+  // A still object's pose as float matrices, so a hit on it needs no double-precision
+  // quaternion work (most hits: the floor, props, and every body when the shutter is 0).
+  struct Placement {
+    bool moving = false;
+    float linear[9];     // row-major R·S
+    float normal[9];     // row-major R·S⁻¹
+    float translation[3];
+  };
+  std::vector<Placement> placements_;
   RTCDevice device_ = nullptr;
   RTCScene top_ = nullptr;
   std::vector<RenderMesh> meshes_;

@@ -101,6 +101,7 @@ int renderComparisonObj(const std::string& path, int width, int height, int spp,
   Light sun;
   sun.direction = {-0.6, -0.3, -1};
   sun.intensity = 3;
+  sun.angleDeg = 0;  // a delta light like pathtracer's --directionallight (no cone sampling)
   Light sky;
   sky.type = "sky";
   sky.intensity = 0.5;

@@ -60,17 +60,28 @@ TEST(Integrator, LambertianSphereUnderOneSunMatchesAlbedoOverPiTimesIrradianceTi
   renderImage(scene, lights, materials, pose, request, image);
 
   const V3 toSun = -normalize(toV3(sun.direction));
+  const Lens lens(pose, request.width, request.height);
   int checked = 0;
   double worst = 0;
   for (int y = 1; y + 1 < image.height; ++y)
     for (int x = 1; x + 1 < image.width; ++x) {
-      // Away from the silhouette: the pixel and its neighbours all see the sphere.
+      // Away from the silhouette: every sample of the pixel and its neighbours saw the sphere.
       bool inside = true;
       for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) inside = inside && image.id[(y + dy) * image.width + x + dx] == 1;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const size_t k = size_t(y + dy) * image.width + x + dx;
+          inside = inside && image.id[k] == 1 && image.rgba[4 * k + 3] == 1;
+        }
       if (!inside) continue;
       const size_t i = size_t(y) * image.width + x;
-      const V3 p{image.position[3 * i], image.position[3 * i + 1], image.position[3 * i + 2]};
+      // Where the pixel centre's ray meets the (exact) sphere: the P channel is the first
+      // jittered sample's hit, up to a pixel off the centre the filtered mean belongs to.
+      V3 o, d;
+      lens.ray(float(x) + 0.5f, float(y) + 0.5f, 0.5f, 0.5f, o, d);
+      const V3 oc = o - toV3(centre);
+      const float half = dot(oc, d), disc = half * half - (dot(oc, oc) - float(radius * radius));
+      if (disc <= 0) continue;
+      const V3 p = o + d * (-half - std::sqrt(disc));
       const float cosTheta = dot(normalize(p - toV3(centre)), toSun);
       // Away from the terminator, where a facet's flat geometry shadows samples its smooth
       // shading normal calls lit (the "shadow terminator" of tessellated curves).

@@ -13,7 +13,7 @@ namespace athletics {
 
 // Bumped whenever the pixels a given input produces change (integrator, channels, header):
 // part of every frame's input hash, so a new renderer re-renders every frame.
-constexpr int kRenderFormatVersion = 2;  // 2: long header texts split (ffmpeg)
+constexpr int kRenderFormatVersion = 3;  // 2: long header texts split (ffmpeg); 3: AOVs from the first sample
 
 struct RenderConfig {
   std::string projectRoot;        // holds assets/ (models, materials, props)
