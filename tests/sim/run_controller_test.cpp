@@ -51,10 +51,10 @@ TEST(RunParameters, RejectsAnUnknownConstant) {
   std::filesystem::remove(path);
 }
 
-// The first ~0.5 s of a 4 m/s run: the runner starts in mid-stance on the left leg, pushes
+// The first ~0.8 s of a 4 m/s run: the runner starts in mid-stance on the left leg, pushes
 // off, flies, lands on the right and pushes off again.
 TEST(RunStateMachine, StancePhasesLiftoffAndTouchdownInFigure3Order) {
-  const Shot shot = run_testing::straightRunShot("run_state_machine", 4.0, 0.5, true);
+  const Shot shot = run_testing::straightRunShot("run_state_machine", 4.0, 0.8, true);
   SimConfig config;
   config.projectRoot = ATHLETICS_SOURCE_DIR;
   const SimRecording recording = runSimulation(shot, config);

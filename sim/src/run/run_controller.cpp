@@ -40,6 +40,7 @@ RunParameters loadRunParameters(const std::string& path) {
   struct Field { const char* key; double* value; bool angle; };
   const std::vector<Field> fields = {
       {"speed_gain", &p.speedGain, false},
+      {"pitch_placement_gain", &p.pitchPlacementGain, false},
       {"leg_length_touchdown", &p.legLengthTouchdown, false},
       {"lateral_offset", &p.lateralOffset, false},
       {"ground_speed_match", &p.groundSpeedMatch, false},
@@ -70,6 +71,7 @@ RunParameters loadRunParameters(const std::string& path) {
       {"swing_knee_kd", &p.swingKneeKd, false},
       {"swing_ankle_kp", &p.swingAnkleKp, false},
       {"swing_ankle_kd", &p.swingAnkleKd, false},
+      {"swing_knee_hip_coupling", &p.swingKneeHipCoupling, false},
       {"idle_knee_deg", &p.idleKnee, true},
       {"idle_ankle_deg", &p.idleAnkle, true},
       {"idle_hip_max_deg", &p.idleHipMax, true},
@@ -319,6 +321,10 @@ void RunController::computeTargets(const SimTK::State& state) {
     const double vz = velocity[2];
     const double toTouchdown = (vz + std::sqrt(std::max(0.0, vz * vz + 2 * kGravity * height))) / kGravity;
     hh[0] += p_.groundSpeedMatch * std::clamp(toTouchdown / 0.1, 0.0, 1.0);
+    // Pitch: a foot placed further forward moves the ground reaction ahead of the COM, whose
+    // moment pitches the body back.
+    const double pitchRate = (headingFromWorld * actor_.bodies[0].getBodyAngularVelocity(state))[1];
+    hh[0] += std::clamp(p_.pitchPlacementGain * ((pelvisPitch - p_.bodyPitch) + 0.1 * pitchRate), -0.15, 0.15);
     hh[1] -= side[a] * p_.lateralOffset;
     const Vec3 ankleH(hh[0] + heelBehindAnkle_, hh[1], 0);
     const double L = p_.legLengthTouchdown;
@@ -333,7 +339,11 @@ void RunController::computeTargets(const SimTK::State& state) {
     target_[A.hipPitch] = std::atan2(-d[0], -d[2]) - ik.upperOffset;
     if (A.hipRoll >= 0) target_[A.hipRoll] = std::asin(std::clamp(d[1], -1.0, 1.0));
     if (A.hipYaw >= 0) target_[A.hipYaw] = 0;
-    target_[A.knee] = ik.middleFlexion;
+    // The knee unfolds to its touchdown angle only as the hip swings forward: extending it
+    // while the thigh is still behind the body puts the foot on the ground behind the COM
+    // (the toe stubs, the landing pitches the body forward).
+    const double hipBehind = std::max(0.0, q(A.hipPitch) - target_[A.hipPitch]);
+    target_[A.knee] = std::min(std::max(ik.middleFlexion, p_.idleKnee), ik.middleFlexion + p_.swingKneeHipCoupling * hipBehind);
     // The toes must not land with the heel: the foot pitched up by footPitchTouchdown.
     target_[A.ankle] = p_.footPitchTouchdown - (p_.bodyPitch + target_[A.hipPitch] + target_[A.knee]);
     if (A.toe >= 0) target_[A.toe] = 0;

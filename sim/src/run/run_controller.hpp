@@ -20,6 +20,7 @@ namespace athletics::sim {
 struct RunParameters {
   // Foot placement (equations 2–3).
   double speedGain = 0.06;           // k, s: hip-to-heel offset per m/s of speed error
+  double pitchPlacementGain = 0;     // m per rad of pelvis pitch error (+0.1 s x pitch rate): land further forward when pitching forward
   double legLengthTouchdown = 0.84;  // m, hip to ankle at touchdown (gives z_hh)
   double lateralOffset = 0.04;       // m, the heel lands this much inward of the hip
   double groundSpeedMatch = 0.08;    // m, extra forward reach of the swing foot early in flight
@@ -43,6 +44,7 @@ struct RunParameters {
   double swingHipKp = 6, swingHipKd = 0.4;       // per kg
   double swingKneeKp = 2, swingKneeKd = 0.12;
   double swingAnkleKp = 0.5, swingAnkleKd = 0.03;
+  double swingKneeHipCoupling = 1.5; // knee flexion per rad of the swing hip behind its target (no stubbing)
   double idleKnee = 1.6;             // rad, the idle leg's knee is bent this much ("shortened")
   double idleAnkle = -0.1;           // rad
   double idleHipMax = -0.9;          // rad, most forward the mirrored idle hip may go

@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+"""Coordinate-descent tuner for the runner's constants (assets/behaviours/run.yaml).
+
+Each trial writes a candidate run.yaml into a private project root (the other assets are
+symlinked), simulates a straight run of SECONDS at each SPEED with `athletics sim` (under
+nice -n 19, allow_fall: false so a fall stops the trial) and scores it:
+    score = sum over speeds of  time_without_fall - 0.5 * |mean vx over [1 s, end] - v_d| / v_d * time
+(higher is better). Coordinate descent: for each constant in turn try value * (1 ± step) (or
+± step for angles/offsets); keep an improvement; halve the step of a constant that improved
+nothing. Every trial is appended to LOG (JSON lines) and the best constants are written to
+BEST (a complete run.yaml).
+usage: tune.py --speeds 4 --seconds 3 --sweeps 3 --log tools/tune_run/results/log.jsonl
+               --best tools/tune_run/results/best_run.yaml [--exe build-run/bin/athletics]
+               [--params a,b,c]"""
+import argparse, csv, io, json, os, re, shutil, subprocess, sys, tempfile, time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# name: (kind, initial step)   kind 'mul': multiplicative step, 'add': additive step
+SPACE = {
+    'speed_gain': ('add', 0.03), 'leg_length_touchdown': ('add', 0.02), 'toe_contact_fraction': ('add', 0.08),
+    'ankle_thrust_deg': ('add', 6), 'ankle_thrust_kp': ('mul', 0.3), 'hip_stance_kp': ('mul', 0.3),
+    'hip_stance_kd': ('mul', 0.3), 'body_pitch_deg': ('add', 3), 'swing_hip_kp': ('mul', 0.3),
+    'swing_hip_kd': ('mul', 0.3), 'swing_knee_hip_coupling': ('add', 0.5), 'knee_stance_kp': ('mul', 0.3),
+    'ground_speed_match': ('add', 0.04), 'stance_duration_initial': ('add', 0.03), 'knee_thrust_deg': ('add', 5),
+    'knee_start_compression_deg': ('add', 5), 'foot_pitch_touchdown_deg': ('add', 4), 'idle_knee_deg': ('add', 15),
+    'swing_knee_kp': ('mul', 0.3), 'waist_pitch_deg': ('add', 3), 'pitch_placement_gain': ('add', 0.2),
+}
+
+def read_yaml(path):
+    return open(path).read()
+
+def set_value(text, key, value):
+    new, n = re.subn(r'^(\s*%s:\s*)([-+0-9.eE]+)' % re.escape(key), lambda m: m.group(1) + ('%.6g' % value), text, flags=re.M)
+    if n != 1: raise KeyError(key)
+    return new
+
+def get_value(text, key):
+    m = re.search(r'^\s*%s:\s*([-+0-9.eE]+)' % re.escape(key), text, flags=re.M)
+    if not m: raise KeyError(key)
+    return float(m.group(1))
+
+def make_root(tmp, text):
+    root = os.path.join(tmp, 'root')
+    if not os.path.exists(root):
+        os.makedirs(os.path.join(root, 'assets', 'behaviours'))
+        for entry in os.listdir(os.path.join(ROOT, 'assets')):
+            if entry != 'behaviours': os.symlink(os.path.join(ROOT, 'assets', entry), os.path.join(root, 'assets', entry))
+        for entry in os.listdir(os.path.join(ROOT, 'assets', 'behaviours')):
+            if entry != 'run.yaml': os.symlink(os.path.join(ROOT, 'assets', 'behaviours', entry), os.path.join(root, 'assets', 'behaviours', entry))
+    open(os.path.join(root, 'assets', 'behaviours', 'run.yaml'), 'w').write(text)
+    return root
+
+SHOT = """shot: tune
+frames: [1, {frames}]
+fps: 24
+actors:
+  - name: man
+    model: man
+    behaviour: run
+    start: {{position: [0, 0], heading: 0, speed: {speed}}}
+    allow_fall: false
+    choreography:
+      - {{time: 0, speed: {speed}, heading: 0, ramp: 0}}
+sim:
+  sample_rate: 240
+  accuracy: 1.0e-3
+"""
+
+def trial(exe, tmp, text, speed, seconds):
+    root = make_root(tmp, text)
+    shot = os.path.join(tmp, 'shot.yaml')
+    open(shot, 'w').write(SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed))
+    cache, failed = os.path.join(tmp, 'c.h5'), os.path.join(tmp, 'f.h5')
+    for f in (cache, failed):
+        if os.path.exists(f): os.remove(f)
+    subprocess.run(['nice', '-n', '19', exe, 'sim', shot, '-o', cache, '--force', '--quiet', '--root', root, '--failed', failed],
+                   capture_output=True, text=True)
+    out = cache if os.path.exists(cache) else failed
+    if not os.path.exists(out): return 0.0, 0.0
+    csvtext = subprocess.run([exe, 'inspect', out, '--csv', 'actors/man/com_velocity'], capture_output=True, text=True).stdout
+    rows = list(csv.reader(io.StringIO(csvtext)))[1:]
+    t = [float(r[0]) for r in rows]; vx = [float(r[1]) for r in rows]
+    T = t[-1] if t else 0.0
+    late = [v for tt, v in zip(t, vx) if tt >= 1.0]
+    mean = sum(late) / len(late) if late else 0.0
+    return T, mean
+
+def score(exe, tmp, text, speeds, seconds):
+    total, detail = 0.0, []
+    for v in speeds:
+        T, mean = trial(exe, tmp, text, v, seconds)
+        err = abs(mean - v) / v if T > 1.0 else 1.0
+        total += T - 0.5 * err * T
+        detail.append({'speed': v, 'time': round(T, 3), 'mean_vx': round(mean, 3)})
+    return total, detail
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--speeds', default='4'); ap.add_argument('--seconds', type=float, default=3)
+    ap.add_argument('--sweeps', type=int, default=3); ap.add_argument('--exe', default=os.path.join(ROOT, 'build-run/bin/athletics'))
+    ap.add_argument('--start', default=os.path.join(ROOT, 'assets/behaviours/run.yaml'))
+    ap.add_argument('--log', required=True); ap.add_argument('--best', required=True)
+    ap.add_argument('--params', default='')
+    a = ap.parse_args()
+    speeds = [float(s) for s in a.speeds.split(',')]
+    text = read_yaml(a.start)
+    params = [p for p in (a.params.split(',') if a.params else SPACE) if p in SPACE]
+    params = [p for p in params if re.search(r'^\s*%s:' % p, text, flags=re.M)]
+    steps = {p: SPACE[p][1] for p in params}
+    tmp = tempfile.mkdtemp(prefix='tune_run_')
+    log = open(a.log, 'a')
+    best, detail = score(a.exe, tmp, text, speeds, a.seconds)
+    log.write(json.dumps({'trial': 'start', 'score': best, 'detail': detail, 'time': time.time()}) + '\n'); log.flush()
+    print('start', best, detail, flush=True)
+    for sweep in range(a.sweeps):
+        for p in params:
+            kind, step = SPACE[p][0], steps[p]
+            base = get_value(text, p)
+            improved = False
+            for sign in (+1, -1):
+                value = base * (1 + sign * step) if kind == 'mul' else base + sign * step
+                cand = set_value(text, p, value)
+                s, d = score(a.exe, tmp, cand, speeds, a.seconds)
+                log.write(json.dumps({'sweep': sweep, 'param': p, 'value': value, 'score': s, 'detail': d}) + '\n'); log.flush()
+                print(f'sweep {sweep} {p}={value:.4g}: {s:.3f} {d}', flush=True)
+                if s > best + 1e-3:
+                    best, text, improved = s, cand, True
+                    open(a.best, 'w').write(text)
+                    break
+            if not improved: steps[p] = step / 2
+    open(a.best, 'w').write(text)
+    print('best', best, flush=True)
+    shutil.rmtree(tmp, ignore_errors=True)
+
+if __name__ == '__main__':
+    main()
