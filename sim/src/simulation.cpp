@@ -179,6 +179,10 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   // damping on light distal segments make explicit methods take ~50 µs steps; BDF takes
   // millisecond steps on the same system (measured: BENCHMARKS.md).
   CPodesIntegrator integrator(system.system(), CPodes::BDF, CPodes::Newton);
+  // BDF order at most 2 (A-stable): contact making and breaking and the controllers' state
+  // changes keep the solution only piecewise smooth, and the higher orders spent more force
+  // evaluations than they saved (stand shot: 18.0k → 14.4k evaluations, −13 % run time).
+  integrator.setOrderLimit(2);
   integrator.setAccuracy(shot.sim.accuracy);
   integrator.setReturnEveryInternalStep(false);
   integrator.initialize(state);

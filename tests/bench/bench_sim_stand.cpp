@@ -54,6 +54,7 @@ double bareSimbodySeconds(const athletics::Shot& shot, const std::string& root, 
   const Clock::time_point begin = Clock::now();
   SimTK::CPodesIntegrator integrator(system.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
   integrator.setAccuracy(shot.sim.accuracy);
+  integrator.setOrderLimit(2);  // as the stage does (sim/src/simulation.cpp)
   integrator.initialize(state);
   const double step = 1.0 / shot.sim.sampleRate;
   const long samples = static_cast<long>(shot.duration() * shot.sim.sampleRate + 1e-9);
