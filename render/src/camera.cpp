@@ -98,13 +98,15 @@ Lens::Lens(const CameraPose& pose, int width, int height) {
   width_ = float(width);
   height_ = float(height);
   aspect_ = width_ / height_;
+  pixelX_ = 2 * tanHalf_ * aspect_ / width_;
+  pixelY_ = 2 * tanHalf_ / height_;
   lensRadius_ = float(pose.aperture / 2);
   focus_ = pose.focusDistance > 0 ? float(pose.focusDistance) : std::max(1e-3f, dot(toTarget, forward_));
 }
 
 void Lens::ray(float px, float py, float lu, float lv, V3& origin, V3& direction) const {
-  const float sx = (2 * px / width_ - 1) * tanHalf_ * aspect_;
-  const float sy = (1 - 2 * py / height_) * tanHalf_;
+  const float sx = px * pixelX_ - tanHalf_ * aspect_;
+  const float sy = tanHalf_ - py * pixelY_;
   const V3 d = forward_ + right_ * sx + up_ * sy;  // reaches the plane one metre ahead
   if (lensRadius_ <= 0) {
     origin = position_;

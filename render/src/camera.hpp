@@ -51,6 +51,7 @@ class Lens {
  private:
   V3 position_, forward_, right_, up_;
   float tanHalf_, aspect_, width_, height_, lensRadius_, focus_;
+  float pixelX_, pixelY_;  // image-plane size of one pixel one metre ahead (no divisions per ray)
 };
 
 }  // namespace athletics::render

@@ -28,7 +28,8 @@ V3 sampleCosine(V3 n, float u, float v) {
   const float r = std::sqrt(u), phi = float(2 * M_PI) * v;
   V3 t, b;
   basis(n, t, b);
-  return normalize(t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + n * std::sqrt(std::max(0.0f, 1 - u)));
+  // Unit by construction (t, b, n orthonormal): no normalize (it was a tenth of this function).
+  return t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + n * std::sqrt(std::max(0.0f, 1 - u));
 }
 
 LightSet::LightSet(const std::vector<Light>& lights) : source_(lights) {
