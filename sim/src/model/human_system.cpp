@@ -133,14 +133,14 @@ ShotSystem::ShotSystem(const Shot& shot, const std::string& projectRoot)
       Transform(Rotation(Pi / 2, YAxis), Vec3(0)), ContactSurface(ContactGeometry::HalfSpace(), ground));
   contact_.setTransitionVelocity(kStictionTransitionVelocity);
 
-  for (std::size_t i = 0; i < shot.actors.size(); ++i) addActor(shot.actors[i], projectRoot, static_cast<int>(i));
+  for (const Actor& actor : shot.actors) addActor(actor, projectRoot);
 
   Force::Custom(forces_, new ServoForce(*this));
   if (!shot.disturbances.empty()) Force::Custom(forces_, new DisturbanceForce(*this, shot));
   system_.realizeTopology();
 }
 
-void ShotSystem::addActor(const Actor& actor, const std::string& projectRoot, int actorIndex) {
+void ShotSystem::addActor(const Actor& actor, const std::string& projectRoot) {
   ActorModel model;
   model.actor = &actor;
   model.description = loadModelDescription(projectRoot + "/assets/models/" + actor.model + "/model.yaml");
@@ -155,7 +155,6 @@ void ShotSystem::addActor(const Actor& actor, const std::string& projectRoot, in
                                        env.staticFriction, env.dynamicFriction, env.viscousFriction);
   // One clique per actor: an athlete's own spheres never collide with each other.
   const ContactCliqueId clique = ContactSurface::createNewContactClique();
-  (void)actorIndex;
 
   for (std::size_t s = 0; s < description.segments.size(); ++s) {
     const SegmentDescription& segment = description.segments[s];

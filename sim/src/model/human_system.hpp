@@ -109,7 +109,7 @@ class ShotSystem {
                      std::vector<SimTK::Vec3>& forceOnSphere) const;
 
  private:
-  void addActor(const Actor& actor, const std::string& projectRoot, int actorIndex);
+  void addActor(const Actor& actor, const std::string& projectRoot);
 
   const Shot& shot_;
   SimTK::MultibodySystem system_;
