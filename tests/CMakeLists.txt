@@ -8,7 +8,7 @@ foreach(test_source ${TEST_SOURCES})
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE athletics_sim athletics_pipeline GTest::gtest_main)
   target_link_libraries(${test_name} PRIVATE athletics_render embree OpenEXR::OpenEXR)  # render tests use render/src
-  target_include_directories(${test_name} PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src ${CMAKE_SOURCE_DIR}/sim/src
+  target_include_directories(${test_name} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/pipeline/src ${CMAKE_SOURCE_DIR}/sim/src
                              ${CMAKE_SOURCE_DIR}/render/src ${HDF5_INCLUDE_DIRS})
   target_include_directories(${test_name} SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
   target_link_libraries(${test_name} PRIVATE ${Simbody_LIBRARIES} ${HDF5_C_LIBRARIES})

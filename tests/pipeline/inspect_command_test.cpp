@@ -11,6 +11,7 @@
 #include <string>
 
 #include "athletics/sim_cache.hpp"
+#include "support/test_files.hpp"
 
 namespace athletics {
 namespace {
@@ -19,10 +20,7 @@ namespace fs = std::filesystem;
 
 const std::string kBinary = std::string(ATHLETICS_BINARY_DIR) + "/bin/athletics";
 
-struct CommandRun {
-  int exitCode = -1;
-  std::string out;  // stdout and stderr together
-};
+using test_files::CommandRun;
 
 class InspectCommand : public ::testing::Test {
  protected:
@@ -73,23 +71,13 @@ class InspectCommand : public ::testing::Test {
   }
 
   CommandRun inspect(const std::string& arguments) const {
-    const std::string command = "'" + kBinary + "' inspect " + arguments + " 2>&1";
-    CommandRun run;
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[4096];
-    for (size_t got; (got = fread(buffer, 1, sizeof buffer, pipe)) > 0;) run.out.append(buffer, got);
-    const int status = pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+    return test_files::runCommand("'" + kBinary + "' inspect " + arguments);
   }
 
   std::string dir_, cache_;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string readText(const std::string& path) { return test_files::readBytes(path); }
 
 TEST_F(InspectCommand, SummaryNamesActorsAndStates) {
   const CommandRun run = inspect(cache_);

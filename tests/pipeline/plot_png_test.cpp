@@ -10,25 +10,15 @@
 #include <iterator>
 
 #include "athletics/errors.hpp"
+#include "support/test_files.hpp"
 
 namespace athletics {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string tempDir() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("plot_png_test_" + std::to_string(getpid()) + "_" +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string tempDir() { return test_files::freshTempDir("plot_png_test"); }
+using test_files::readBytes;
 
 LinePlot circlePlot(bool antiAlias) {
   LinePlot plot;

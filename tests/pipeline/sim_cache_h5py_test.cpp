@@ -9,6 +9,7 @@
 #include <string>
 
 #include "athletics/sim_cache.hpp"
+#include "support/test_files.hpp"
 
 namespace athletics {
 namespace {
@@ -19,14 +20,11 @@ constexpr const char* kPython = "/usr/bin/python3";  // Debian's, where python3-
 
 std::string runPython(const std::string& script, int& exitCode) {
   const std::string path = (fs::temp_directory_path() / ("h5py_test_" + std::to_string(getpid()) + ".py")).string();
-  std::ofstream(path) << script;
-  FILE* pipe = popen((std::string(kPython) + " " + path + " 2>&1").c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  exitCode = pclose(pipe);
+  test_files::writeBytes(path, script);
+  const test_files::CommandRun run = test_files::runCommand(std::string(kPython) + " " + path);
   fs::remove(path);
-  return out;
+  exitCode = run.exitCode;
+  return run.out;
 }
 
 TEST(SimCacheH5py, OpensWithH5py) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "athletics/errors.hpp"
+#include "support/test_files.hpp"
 
 namespace athletics {
 namespace {
@@ -73,23 +74,9 @@ SimRecording recording(size_t n) {
   return rec;
 }
 
-std::string tempDir() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("sim_cache_test_" + std::to_string(getpid()) + "_" +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+std::string tempDir() { return test_files::freshTempDir("sim_cache_test"); }
+using test_files::readBytes;
+using test_files::writeBytes;
 
 void expectSameTracks(const SimRecording& a, const SimRecording& b) {
   const std::vector<SimChannel> left = listSimChannels(a), right = listSimChannels(b);

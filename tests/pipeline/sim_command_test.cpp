@@ -11,6 +11,7 @@
 #include <string>
 
 #include "athletics/sim_cache.hpp"
+#include "support/test_files.hpp"
 
 namespace athletics {
 namespace {
@@ -20,25 +21,10 @@ namespace fs = std::filesystem;
 const std::string kBinary = std::string(ATHLETICS_BINARY_DIR) + "/bin/athletics";
 const std::string kSource = ATHLETICS_SOURCE_DIR;
 
-struct CommandRun {
-  int exitCode = -1;
-  std::string out;  // stdout and stderr together
-};
+using test_files::CommandRun;
+using test_files::readBytes;
 
-CommandRun run(const std::string& arguments) {
-  CommandRun result;
-  FILE* pipe = popen((kBinary + " " + arguments + " 2>&1").c_str(), "r");
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) result.out.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+CommandRun run(const std::string& arguments) { return test_files::runCommand(kBinary + " " + arguments); }
 
 // A quarter-second stand shot (6 frames at 24 fps): enough to exercise the stage quickly.
 std::string shortShot(const std::string& extraActorKeys = "", const std::string& disturbances = "") {
@@ -56,11 +42,7 @@ class SimCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kBinary)) GTEST_SKIP() << kBinary << " is not built yet";
-    dir_ = (fs::temp_directory_path() / ("sim_command_test_" + std::to_string(getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-               .string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_files::freshTempDir("sim_command_test");
     shot_ = dir_ + "/quick.yaml";
     cache_ = dir_ + "/cache/quick/sim.h5";
   }
