@@ -108,13 +108,8 @@ V3 Integrator::direct(const Hit& hit, V3 wo, float time, const PixelSampler& sam
   return sum;
 }
 
-V3 Integrator::radiance(V3 origin, V3 direction, float time, const PixelSampler& sampler, uint32_t index,
-                        bool& hitAny, uint64_t& rays, Hit* firstHit) const {
-  Hit hit;
-  ++rays;
-  hitAny = scene_.intersect(origin, direction, time, hit);
-  if (!hitAny) return background_;
-  if (firstHit) *firstHit = hit;
+V3 Integrator::radiance(Hit hit, V3 direction, float time, const PixelSampler& sampler, uint32_t index,
+                        uint64_t& rays) const {
   V3 total, throughput{1, 1, 1};
   // Per vertex: one 2-D dimension per light, one per light for a sky's glossy sample, one bounce.
   const uint32_t stride = 2 * uint32_t(lights_.size()) + 1;
@@ -154,16 +149,36 @@ PixelResult Integrator::pixel(int x, int y) const {
   // one sample, so ids, depths and normals are never blends of two objects.
   Hit first;
   bool firstHit = false;
-  for (int i = 0; i < spp; ++i) {
-    const Sample2 p = sampler.get(uint32_t(i), kPixelDimension);
-    const Sample2 lens = sampler.get(uint32_t(i), kLensDimension);
-    const float time = sampler.get(uint32_t(i), kTimeDimension).u;
-    V3 origin, direction;
-    lens_.ray(float(x) + 0.5f + tent(p.u), float(y) + 0.5f + tent(p.v), lens.u, lens.v, origin, direction);
-    bool hitAny = false;
-    result.rgb += radiance(origin, direction, time, sampler, uint32_t(i), hitAny, result.rays, i == 0 ? &first : nullptr);
-    if (i == 0) firstHit = hitAny;
-    hits += hitAny;
+  // Camera rays in packets of 8 samples of this pixel: they are nearly parallel, so Embree
+  // traverses them together (rtcIntersect8); the rest of each path is traced ray by ray.
+  constexpr int kPacket = 8;
+  for (int begin = 0; begin < spp; begin += kPacket) {
+    const int count = std::min(kPacket, spp - begin);
+    V3 origins[kPacket], directions[kPacket];
+    float times[kPacket];
+    Hit primary[kPacket];
+    bool found[kPacket];
+    for (int j = 0; j < count; ++j) {
+      const uint32_t i = uint32_t(begin + j);
+      const Sample2 p = sampler.get(i, kPixelDimension);
+      const Sample2 lens = sampler.get(i, kLensDimension);
+      times[j] = sampler.get(i, kTimeDimension).u;
+      lens_.ray(float(x) + 0.5f + tent(p.u), float(y) + 0.5f + tent(p.v), lens.u, lens.v, origins[j], directions[j]);
+    }
+    scene_.intersect8(count, origins, directions, times, primary, found);
+    result.rays += uint64_t(count);
+    for (int j = 0; j < count; ++j) {
+      if (!found[j]) {
+        result.rgb += background_;
+        continue;
+      }
+      if (begin + j == 0) {
+        first = primary[j];
+        firstHit = true;
+      }
+      ++hits;
+      result.rgb += radiance(primary[j], directions[j], times[j], sampler, uint32_t(begin + j), result.rays);
+    }
   }
   result.rgb = result.rgb / float(spp);
   result.alpha = float(hits) / float(spp);

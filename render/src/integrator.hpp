@@ -39,9 +39,9 @@ class Integrator {
   PixelResult pixel(int x, int y) const;
 
  private:
-  // `firstHit`, when given, receives the primary hit (as found, before two-sided flipping).
-  V3 radiance(V3 origin, V3 direction, float time, const class PixelSampler& sampler, uint32_t index, bool& hitAny,
-              uint64_t& rays, Hit* firstHit) const;
+  // Light arriving along `direction` from the primary hit `hit` (already intersected).
+  V3 radiance(Hit hit, V3 direction, float time, const class PixelSampler& sampler, uint32_t index,
+              uint64_t& rays) const;
   V3 direct(const Hit& hit, V3 wo, float time, const PixelSampler& sampler, uint32_t index, uint32_t dimension,
             uint64_t& rays) const;
   const Scene& scene_;

@@ -170,18 +170,54 @@ bool Scene::intersect(V3 origin, V3 direction, float time, Hit& hit, float maxDi
   rtcIntersect1(top_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
 
-  const int object = int(rh.hit.instID[0]);
+  fillHit(rh.hit.instID[0], rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, time, hit);
+  return true;
+}
+
+void Scene::intersect8(int count, const V3* origins, const V3* directions, const float* times, Hit* hits,
+                       bool* found) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(32) int valid[8];
+  alignas(32) RTCRayHit8 rh;
+  for (int i = 0; i < 8; ++i) {
+    const int k = i < count ? i : 0;
+    valid[i] = i < count ? -1 : 0;
+    rh.ray.org_x[i] = origins[k].x;
+    rh.ray.org_y[i] = origins[k].y;
+    rh.ray.org_z[i] = origins[k].z;
+    rh.ray.dir_x[i] = directions[k].x;
+    rh.ray.dir_y[i] = directions[k].y;
+    rh.ray.dir_z[i] = directions[k].z;
+    rh.ray.tnear[i] = 0;
+    rh.ray.tfar[i] = 1e30f;
+    rh.ray.time[i] = times[k];
+    rh.ray.mask[i] = ~0u;
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect8(valid, top_, &context, &rh);
+  for (int i = 0; i < count; ++i) {
+    found[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (found[i]) fillHit(rh.hit.instID[0][i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i], times[i], hits[i]);
+  }
+}
+
+void Scene::fillHit(unsigned instance, unsigned primitive, float u, float v, float distance, float time,
+                    Hit& hit) const {
+  const int object = int(instance);
   const SceneObject& o = objects_[object];
   const RenderMesh& mesh = meshes_[o.prototype];
-  const auto& tri = mesh.triangles[rh.hit.primID];
-  const float u = rh.hit.u, v = rh.hit.v;
+  const auto& tri = mesh.triangles[primitive];
   const V3 n = mesh.normals[tri[0]] * (1 - u - v) + mesh.normals[tri[1]] * u + mesh.normals[tri[2]] * v;
   const V3 a = mesh.positions[tri[0]], b = mesh.positions[tri[1]], c = mesh.positions[tri[2]];
   const V3 ng = cross(b - a, c - a);
   // World position from the barycentrics in object space: more precise than o + t·d far away.
   const V3 local = a * (1 - u - v) + b * u + c * v;
   hit.object = object;
-  hit.distance = rh.ray.tfar;
+  hit.distance = distance;
   const Placement& placement = placements_[object];
   if (!placement.moving) {
     const float* m = placement.normal;
@@ -193,14 +229,13 @@ bool Scene::intersect(V3 origin, V3 direction, float time, Hit& hit, float maxDi
     hit.shadingNormal = normalize(mul(m, n));
     const V3 p = mul(placement.linear, local);
     hit.position = V3{p.x + placement.translation[0], p.y + placement.translation[1], p.z + placement.translation[2]};
-    return true;
+    return;
   }
   // The same pose Embree used for this ray's time (slerp, like its quaternion motion blur).
   const Rigid pose = interpolate(o.open, o.close, time);
   hit.geometricNormal = pose.applyNormal(ng);
   hit.shadingNormal = pose.applyNormal(n);
   hit.position = toV3(pose.apply({local.x, local.y, local.z}));
-  return true;
 }
 
 bool Scene::occluded(V3 origin, V3 direction, float time, float maxDistance) const {
