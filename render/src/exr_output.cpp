@@ -106,7 +106,7 @@ void FrameImage::resize(int w, int h) {
   id.assign(n, 0);
 }
 
-void writeFrameExr(const std::string& path, const FrameImage& image, const FrameInfo& info) {
+void writeFrameExr(const std::string& path, const FrameImage& image, const FrameInfo& info, int threads) {
   const std::filesystem::path target(path);
   const std::string temporary = (target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()))).string();
   try {
@@ -142,7 +142,7 @@ void writeFrameExr(const std::string& path, const FrameImage& image, const Frame
       }
     }
     {
-      Imf::OutputFile file(temporary.c_str(), header);
+      Imf::OutputFile file(temporary.c_str(), header, threads > 1 ? threads : 0);
       file.setFrameBuffer(frame);
       file.writePixels(image.height);
     }

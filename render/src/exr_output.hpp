@@ -35,7 +35,8 @@ struct FrameInfo {
 };
 
 // Writes beside `path` then renames, so a frame is complete or absent. Throws RunError.
-void writeFrameExr(const std::string& path, const FrameImage& image, const FrameInfo& info);
+// `threads` > 1 compresses scanline blocks in parallel (OpenEXR's own pool); bytes are the same.
+void writeFrameExr(const std::string& path, const FrameImage& image, const FrameInfo& info, int threads = 1);
 
 // Reads a frame written by writeFrameExr. Throws InputError if it is not one.
 FrameImage readFrameExr(const std::string& path, FrameInfo* info = nullptr);

@@ -21,6 +21,12 @@ V3 offsetOrigin(V3 p, V3 ng) {
   return p + ng * (1e-4f * scale);
 }
 
+// Schlick's (1 − cos)⁵ by multiplications: powf was a tenth of a glossy frame's shading.
+float pow5(float x) {
+  const float x2 = x * x;
+  return x2 * x2 * x;
+}
+
 V3 clampEach(V3 c, float limit) { return {std::min(c.x, limit), std::min(c.y, limit), std::min(c.z, limit)}; }
 
 }  // namespace
@@ -33,9 +39,10 @@ V3 evaluateBrdf(const Material& m, V3 n, V3 wi, V3 wo) {
   const V3 h = normalize(wi + wo);
   const float cosH = std::max(0.0f, dot(n, h));
   const float alpha = m.roughness * m.roughness, a2 = alpha * alpha;
-  const float d = a2 / float(M_PI * std::pow(cosH * cosH * (a2 - 1) + 1, 2));
+  const float q = cosH * cosH * (a2 - 1) + 1;
+  const float d = a2 / (float(M_PI) * q * q);
   auto smithG1 = [&](float c) { return 2 * c / (c + std::sqrt(a2 + (1 - a2) * c * c)); };
-  const float fresnel = m.specular + (1 - m.specular) * std::pow(1 - std::max(0.0f, dot(wi, h)), 5.0f);
+  const float fresnel = m.specular + (1 - m.specular) * pow5(1 - std::max(0.0f, dot(wi, h)));
   const float glossy = d * smithG1(cosI) * smithG1(cosO) * fresnel / (4 * cosI * cosO);
   return f + V3{glossy, glossy, glossy};
 }
@@ -57,7 +64,7 @@ float sampleGlossy(const Material& m, V3 n, V3 wo, float u, float v, V3& wi) {
   const float cosI = dot(n, wi);
   if (cosI <= 0) return 0;
   auto smithG1 = [&](float c) { return 2 * c / (c + std::sqrt(a2 + (1 - a2) * c * c)); };
-  const float fresnel = m.specular + (1 - m.specular) * std::pow(1 - oh, 5.0f);
+  const float fresnel = m.specular + (1 - m.specular) * pow5(1 - oh);
   // pdf(wi) = D cosH / (4 oh), so f cosθ / pdf = F G oh / (cosO cosH).
   return fresnel * smithG1(cosI) * smithG1(cosO) * oh / (cosO * cosH);
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include "animation.hpp"
 #include "athletics/errors.hpp"
@@ -106,7 +107,8 @@ RenderResult runRender(const Shot& shotAsWritten, const RenderConfig& config) {
     info.idTable = world.idTable();
     info.inputHash = hash;
     info.inputManifest = hasher.manifest();
-    writeFrameExr(path, image, info);
+    writeFrameExr(path, image, info,
+                  config.threads > 0 ? config.threads : int(std::thread::hardware_concurrency()));
     result.written.push_back(path);
     if (config.progress) config.progress(frame - first + 1, total);
   }
