@@ -60,6 +60,9 @@ const ShotRun& standShot() {
 const ShotRun& quietShot() {
   return runOnce("quiet", [] { return loadTestShot("quiet_stand.yaml"); });
 }
+const ShotRun& gesturesShot() {
+  return runOnce("gestures", [] { return loadTestShot("gestures_stand.yaml"); });
+}
 const ShotRun& manShot() {
   return runOnce("man", [] { return loadTestShot("man_stand.yaml"); });
 }
@@ -240,6 +243,32 @@ TEST(StandController, TheManStandsFiveSeconds) {
   const ShotRun& run = manShot();
   EXPECT_NEAR(run.shot.duration(), 5.0, 1e-12);
   expectStoodWithoutStepping(run, "man");
+}
+
+// Bend forward and arms thrown back, then 40 N pushes from the front and from the side.
+TEST(StandController, OtherGesturesAndPushesFromTheFrontAndSide) {
+  const ShotRun& run = gesturesShot();
+  expectStoodWithoutStepping(run, "woman");
+  const ActorTrack& actor = actorTrack(run.recording, "woman");
+  ASSERT_EQ(run.shot.disturbances.size(), 2u);
+  const Disturbance& fromFront = run.shot.disturbances[0];
+  const Disturbance& fromSide = run.shot.disturbances[1];
+  // From the side: settled again (COM speed below kStillSpeed for good) within 2.5 s.
+  constexpr double kSlowRecoveryLimit = 2.5;  // s
+  double recovered = SimTK::Infinity;
+  for (std::size_t i = run.recording.time.size(); i-- > 0;) {
+    if (run.recording.time[i] < fromSide.start + fromSide.duration) break;
+    if (norm3(row3(actor.comVelocity, i)) >= kStillSpeed) break;
+    recovered = run.recording.time[i];
+  }
+  // From the front: she rocks heel-to-toe afterwards (a limit cycle of the saturated heel-side
+  // ankle bound); it must stay bounded and die out before the next push.
+  const double sway = maxComSpeed(run.recording, actor, fromFront.start + 1.0, fromSide.start);
+  std::printf("[ push     ] 40 N from the front: COM speed after 1 s at most %.3f m/s; 40 N from the side: below %.2f m/s "
+              "%.3f s after it started\n",
+              sway, kStillSpeed, recovered - fromSide.start);
+  EXPECT_LT(sway, 0.15);
+  EXPECT_LE(recovered - fromSide.start, kSlowRecoveryLimit);
 }
 
 }  // namespace
