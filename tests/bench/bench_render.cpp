@@ -8,7 +8,7 @@
 //      in the reference pose, ~145k triangles), `--obj` renders it with our integrator.
 // usage: bench_render [SHOT.yaml]
 //        bench_render --write-obj SCENE.obj
-//        bench_render --obj SCENE.obj [--size W H] [--spp N] [--bounces B] [--threads T]
+//        bench_render --obj SCENE.obj [--size W H] [--spp N] [--bounces B] [--threads T] [--no-raw]
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
@@ -87,7 +87,7 @@ void writeComparisonObj(const std::string& root, const std::string& path) {
 }
 
 // The OBJ as one static mesh, the comparison camera (also passed to pathtracer), sun + sky.
-int renderComparisonObj(const std::string& path, int width, int height, int spp, int bounces, int threads) {
+int renderComparisonObj(const std::string& path, int width, int height, int spp, int bounces, int threads, bool raw) {
   const auto start = std::chrono::steady_clock::now();
   Scene scene;
   scene.addObject(SceneObject{"scene", scene.addPrototype(loadRenderMesh(path)), 0, {}, {}});
@@ -116,8 +116,10 @@ int renderComparisonObj(const std::string& path, int width, int height, int spp,
   const auto renderStart = std::chrono::steady_clock::now();
   const uint64_t rays = renderImage(scene, lights, materials, pose, request, image);
   const double wall = seconds(renderStart);
-  const double intersect = rawRaysPerSecond(scene, pose, threads, false);
-  const double occluded = rawRaysPerSecond(scene, pose, threads, true);
+  // Without the raw figures the process does what pathtracer does (load, build, render), so
+  // its wall time compares with pathtracer's.
+  const double intersect = raw ? rawRaysPerSecond(scene, pose, threads, false) : 0;
+  const double occluded = raw ? rawRaysPerSecond(scene, pose, threads, true) : 0;
   std::printf("%s: %zu triangles, load+build %.2f s; %dx%d, %d spp, %d bounce(s), %d thread(s): render %.2f s, "
               "total %.2f s, %.2f Mrays/s (%.1f rays/sample); raw rtcIntersect1 %.2f, rtcOccluded1 %.2f Mrays/s\n",
               path.c_str(), scene.triangleCount(), loadSeconds, width, height, spp, bounces, threads, wall,
@@ -136,6 +138,7 @@ int main(int argc, char** argv) {
   }
   if (argc >= 3 && std::string(argv[1]) == "--obj") {
     int width = 1280, height = 720, spp = 16, bounces = 1, threads = 2;
+    bool raw = true;
     for (int i = 3; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--size" && i + 2 < argc) {
@@ -144,12 +147,13 @@ int main(int argc, char** argv) {
       } else if (a == "--spp" && i + 1 < argc) spp = std::atoi(argv[++i]);
       else if (a == "--bounces" && i + 1 < argc) bounces = std::atoi(argv[++i]);
       else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+      else if (a == "--no-raw") raw = false;
       else {
         std::fprintf(stderr, "bench_render: unknown option '%s'\n", a.c_str());
         return 2;
       }
     }
-    return renderComparisonObj(argv[2], width, height, spp, bounces, threads);
+    return renderComparisonObj(argv[2], width, height, spp, bounces, threads, raw);
   }
   const std::string shotPath = argc > 1 ? argv[1] : root + "/shots/stand.yaml";
 
