@@ -216,8 +216,11 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
     throw;
   }
   recorder.finish();
+  // A diagnostic for tuning speed (sim/README.md): the integrator's work for this run.
   if (std::getenv("ATHLETICS_SIM_STATS"))
-    std::fprintf(stderr, "integrator: %d steps taken, %d attempted, %d error-test failures, %d realizations\n", integrator.getNumStepsTaken(), integrator.getNumStepsAttempted(), integrator.getNumErrorTestFailures(), integrator.getNumRealizations());
+    std::fprintf(stderr, "integrator: %d steps taken, %d attempted, %d error-test failures, %d force evaluations\n",
+                 integrator.getNumStepsTaken(), integrator.getNumStepsAttempted(), integrator.getNumErrorTestFailures(),
+                 integrator.getNumRealizations());
   return recording;
 }
 
