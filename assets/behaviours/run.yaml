@@ -14,6 +14,8 @@ run:
   toe_contact_fraction: 0.4      # heel-and-toe -> toe at this fraction of the expected stance
   knee_touchdown_deg: 20         # start pose (the spring's rest is the measured touchdown angle)
   knee_start_compression_deg: 15 # the start pose: mid-stance, knee this much past touchdown
+  start_compliance_time: 0       # s: stance leg relaxed at the start (the start speed makes its foot slide)
+  start_foot_ahead_deg: 0        # the start pose: stance hip flexed this much more (foot ahead of the hip)
   knee_stance_kp: 9.25           # tools/tune_run/tune.py (docs/running.md)
   knee_stance_kd: 0.3
   hip_stance_kp: 45.0            # stance hip: body attitude servo
@@ -26,6 +28,13 @@ run:
   ankle_thrust_kp: 10.0
   ankle_thrust_kd: 0.3
   knee_thrust_deg: 3
+  # Push-off regulation (docs/running.md, round 3)
+  liftoff_vz: 0.65               # m/s, desired vertical COM velocity at liftoff
+  thrust_vz_gain_deg: 0          # extra ankle extension per m/s of (liftoff_vz - vz) in toe contact
+  thrust_adapt_gain: 0.25           # thrust scale += this x (liftoff_vz - vz at liftoff), per stance
+  thrust_scale_min: 0.5
+  thrust_scale_max: 2.0
+  start_thrust_scale: 1.0        # thrust scale of the start's half stance
   toe_kp: 1.0
   toe_kd: 0.05
   body_pitch_deg: 5              # desired forward lean of the pelvis
@@ -38,6 +47,8 @@ run:
   swing_ankle_kp: 0.5
   swing_ankle_kd: 0.03
   swing_knee_hip_coupling: 2   # swing knee stays folded by this x (hip behind its target, rad)
+  touchdown_behind_max: 10       # m: swing-foot load with the ankle further behind the COM is a stub (retract), not a touchdown
+  swing_unfold_time: 0.1           # s: swing knee folded until the predicted touchdown is this close (0: off)
   idle_knee_deg: 90              # the idle leg is shortened
   idle_ankle_deg: -6
   idle_hip_max_deg: -50          # most forward the mirrored idle hip may go

@@ -49,6 +49,8 @@ RunParameters loadRunParameters(const std::string& path) {
       {"toe_contact_fraction", &p.toeContactFraction, false},
       {"knee_touchdown_deg", &p.kneeTouchdown, true},
       {"knee_start_compression_deg", &p.kneeStartCompression, true},
+      {"start_foot_ahead_deg", &p.startFootAhead, true},
+      {"start_compliance_time", &p.startComplianceTime, false},
       {"knee_stance_kp", &p.kneeStanceKp, false},
       {"knee_stance_kd", &p.kneeStanceKd, false},
       {"hip_stance_kp", &p.hipStanceKp, false},
@@ -61,6 +63,14 @@ RunParameters loadRunParameters(const std::string& path) {
       {"ankle_thrust_kp", &p.ankleThrustKp, false},
       {"ankle_thrust_kd", &p.ankleThrustKd, false},
       {"knee_thrust_deg", &p.kneeThrust, true},
+      {"liftoff_vz", &p.liftoffVz, false},
+      {"thrust_vz_gain_deg", &p.thrustVzGain, true},
+      {"thrust_adapt_gain", &p.thrustAdaptGain, false},
+      {"thrust_scale_min", &p.thrustScaleMin, false},
+      {"thrust_scale_max", &p.thrustScaleMax, false},
+      {"start_thrust_scale", &p.startThrustScale, false},
+      {"swing_unfold_time", &p.swingUnfoldTime, false},
+      {"touchdown_behind_max", &p.touchdownBehindMax, false},
       {"toe_kp", &p.toeKp, false},
       {"toe_kd", &p.toeKd, false},
       {"body_pitch_deg", &p.bodyPitch, true},
@@ -199,9 +209,9 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
     targetKd_[i] = actor.dofs[i].description->kd;
   }
   const double kneeMid = p_.kneeTouchdown + p_.kneeStartCompression;
-  target_[legs_[0].hipPitch] = -kneeMid / 2 - p_.bodyPitch;
+  target_[legs_[0].hipPitch] = -kneeMid / 2 - p_.bodyPitch - p_.startFootAhead;
   target_[legs_[0].knee] = kneeMid;
-  target_[legs_[0].ankle] = -kneeMid / 2;
+  target_[legs_[0].ankle] = -kneeMid / 2 + p_.startFootAhead;  // foot flat
   // Hip angles at the (virtual) previous liftoff, for equation 4: idle leg back, active forward.
   alphaLo_[0] = 0.3;
   betaLo_[0] = -0.6;
@@ -209,6 +219,7 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
   target_[legs_[1].knee] = p_.idleKnee;
   target_[legs_[1].ankle] = p_.idleAnkle;
   kneeRest_ = kneeMid;
+  thrustScale_ = p_.startThrustScale;
   touchdownTime_ = -0.5 * stanceEstimate_;
   stanceWeight_[0] = {0, 0, 1, 1};
   stanceWeight_[1] = {0, 0, 0, 0};
@@ -258,6 +269,13 @@ RunController::Foot RunController::measureFoot(const SimTK::State& state, int le
   return foot;
 }
 
+double RunController::ankleAheadOfCom(const SimTK::State& state, int leg) const {
+  const double heading = desiredHeading(state.getTime());
+  const Vec3 ankle = actor_.bodies[footSegment_[leg]].getBodyOriginLocation(state);
+  const Vec3 d = ankle - actorCenterOfMass(matter_, actor_, state).position;
+  return std::cos(heading) * d[0] + std::sin(heading) * d[1];
+}
+
 void RunController::command(const SimTK::State& state, std::vector<ServoCommand>& commands) const {
   const std::size_t n = actor_.dofs.size();
   commands.resize(n);
@@ -265,6 +283,15 @@ void RunController::command(const SimTK::State& state, std::vector<ServoCommand>
   for (std::size_t i = 0; i < n; ++i)
     commands[i] = {angle_[i].at(t), angle_[i].rateAt(t), std::max(0.0, kp_[i].at(t)), std::max(0.0, kd_[i].at(t))};
   if (state.getSystemStage() < Stage::Velocity) return;  // initial pose only
+
+  // The start: the shot gives every body the start speed, so the stance (left) foot slides
+  // at first; a relaxed leg lets friction stop the foot instead of braking the whole body
+  // (whose braking impulse below the COM pitches it forward).
+  if (t < p_.startComplianceTime) {
+    const double s = std::pow(t / p_.startComplianceTime, 2);
+    for (int dof : {legs_[0].hipPitch, legs_[0].knee, legs_[0].ankle, legs_[0].toe})
+      if (dof >= 0) { commands[dof].kp *= s; commands[dof].kd *= s; }
+  }
 
   // Stance: the hip servos the body's attitude (pitch slightly forward, roll, yaw to the
   // desired heading), blended in over the first moments of stance.
@@ -343,7 +370,13 @@ void RunController::computeTargets(const SimTK::State& state) {
     // while the thigh is still behind the body puts the foot on the ground behind the COM
     // (the toe stubs, the landing pitches the body forward).
     const double hipBehind = std::max(0.0, q(A.hipPitch) - target_[A.hipPitch]);
-    target_[A.knee] = std::min(std::max(ik.middleFlexion, p_.idleKnee), ik.middleFlexion + p_.swingKneeHipCoupling * hipBehind);
+    const double folded = std::max(ik.middleFlexion, p_.idleKnee);
+    double knee = ik.middleFlexion + p_.swingKneeHipCoupling * hipBehind;
+    // Keep the foot up until the predicted (ballistic) touchdown is near, then unfold.
+    if (p_.swingUnfoldTime > 0)
+      knee = std::max(knee, ik.middleFlexion + (folded - ik.middleFlexion) * std::clamp(toTouchdown / p_.swingUnfoldTime - 1, 0.0, 1.0));
+    target_[A.knee] = std::min(folded, knee);
+    if (stub_) target_[A.knee] = folded;  // retract the stubbed foot
     // The toes must not land with the heel: the foot pitched up by footPitchTouchdown.
     target_[A.ankle] = p_.footPitchTouchdown - (p_.bodyPitch + target_[A.hipPitch] + target_[A.knee]);
     if (A.toe >= 0) target_[A.toe] = 0;
@@ -363,9 +396,12 @@ void RunController::computeTargets(const SimTK::State& state) {
     setGains(A.hipYaw, p_.hipYawStanceKp, p_.hipYawStanceKd);
     setGains(A.knee, p_.kneeStanceKp, p_.kneeStanceKd);
     if (st == kToe || st == kUnloading) {
+      // Push-off: its strength regulated from the vertical-velocity error (stance to stance:
+      // thrustScale_; within the stance: the current vz against the desired liftoff vz).
+      const double extra = std::clamp(p_.thrustVzGain * (p_.liftoffVz - velocity[2]), -0.2, 0.4);
       target_[A.knee] = p_.kneeThrust;
-      target_[A.ankle] = p_.ankleThrust;
-      setGains(A.ankle, p_.ankleThrustKp, p_.ankleThrustKd);
+      target_[A.ankle] = std::min(0.9, p_.ankleThrust * thrustScale_ + extra);
+      setGains(A.ankle, p_.ankleThrustKp * thrustScale_, p_.ankleThrustKd);
     } else {
       target_[A.knee] = kneeRest_;
       target_[A.ankle] = -(pelvisPitch + q(A.hipPitch) + q(A.knee));  // foot flat
@@ -433,9 +469,13 @@ void RunController::update(const SimTK::State& state) {
   const double sinceTouchdown = t - touchdownTime_;
   const double timeInState = machine_.timeInState(t);
   const CenterOfMass com = actorCenterOfMass(matter_, actor_, state);
+  stub_ = false;
   switch (machine_.current()) {
     case kFlight:
-      if (foot.force > p_.contactForce) {
+      // A load on the swing foot behind the COM is a stub, not a touchdown: the foot is
+      // retracted (computeTargets) and the flight goes on.
+      stub_ = foot.force > p_.contactForce && ankleAheadOfCom(state, active_) < -p_.touchdownBehindMax;
+      if (foot.force > p_.contactForce && !stub_) {
         touchdownTime_ = t;
         comTouchdownHeight_ = com.position[2];
         // The knee is a spring whose rest angle is the touchdown angle: it stores the energy
@@ -468,6 +508,8 @@ void RunController::update(const SimTK::State& state) {
         // Liftoff: the legs swap roles; the stance just ended is the next estimate of t_s.
         const double stance = t - touchdownTime_;
         stanceDurations_.push_back(stance);
+        vzLiftoff_ = com.velocity[2];
+        thrustScale_ = std::clamp(thrustScale_ + p_.thrustAdaptGain * (p_.liftoffVz - vzLiftoff_), p_.thrustScaleMin, p_.thrustScaleMax);
         stanceEstimate_ = std::clamp(stance, 0.5 * p_.stanceDurationInitial, 2 * p_.stanceDurationInitial);
         liftoffTime_ = t;
         const int leaving = active_;

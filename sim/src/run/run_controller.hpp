@@ -30,6 +30,8 @@ struct RunParameters {
   double toeContactFraction = 0.4;   // of the expected stance duration: heel-and-toe → toe
   double kneeTouchdown = 0.2;        // rad, knee set point at touchdown (the spring's rest)
   double kneeStartCompression = 0.3; // rad, extra knee flexion of the mid-stance start pose
+  double startComplianceTime = 0;    // s: the start gives every body the start speed, so the stance foot slides; its leg's servos are relaxed (gains × (t/T)²) for this long so the friction stops the foot, not the body
+  double startFootAhead = 0;         // rad, extra stance-hip flexion of the start pose (foot ahead of the hip: more braking, less forward pitch)
   double kneeStanceKp = 8, kneeStanceKd = 0.3;   // N·m/rad, N·m·s/rad per kg
   double hipStanceKp = 20, hipStanceKd = 1.5;    // per kg, attitude servo
   double hipYawStanceKp = 4, hipYawStanceKd = 0.3;
@@ -37,6 +39,17 @@ struct RunParameters {
   double ankleThrust = 0.5;          // rad, plantarflexion set point after → toe contact
   double ankleThrustKp = 12, ankleThrustKd = 0.3;// per kg
   double kneeThrust = 0.05;          // rad, knee set point in toe contact
+  // Push-off regulation (not in the paper's text, which only says the ankle adds the energy):
+  // the thrust is scaled from the error between the desired and measured vertical COM
+  // velocity, within the stance (proportional, on the current vz) and from stance to stance
+  // (integral, on vz at liftoff).
+  double liftoffVz = 0.55;           // m/s, desired vertical COM velocity at liftoff (flight ≈ 2 vz / g)
+  double thrustVzGain = 0.0;         // rad of extra ankle extension per m/s of (liftoffVz − vz) in toe contact
+  double thrustAdaptGain = 0.0;      // per m/s: thrust scale += gain × (liftoffVz − vz at liftoff), per stance
+  double thrustScaleMin = 0.5, thrustScaleMax = 2.0;
+  double startThrustScale = 1.0;     // the thrust scale of the start's half stance
+  double touchdownBehindMax = 10;    // m: a load on the swing foot is a touchdown only if its ankle is at most this far behind the COM (else a stub: retract)
+  double swingUnfoldTime = 0.0;      // s: the swing knee stays folded until the predicted touchdown is this close
   double toeKp = 1, toeKd = 0.05;    // per kg
   double bodyPitch = 0.08;           // rad, desired forward lean of the pelvis
   double rollGain = 0.0;             // rad per (m/s²) of lateral acceleration demand (lean into curves)
@@ -84,6 +97,7 @@ class RunController : public ActorController {
   int activeLeg() const { return active_; }            // 0 left, 1 right
   double expectedStance() const { return stanceEstimate_; }
   const std::vector<double>& stanceDurations() const { return stanceDurations_; }
+  double thrustScale() const { return thrustScale_; }
 
  private:
   struct LegDofs { int hipPitch, hipRoll, hipYaw, knee, ankle, toe; };
@@ -99,6 +113,7 @@ class RunController : public ActorController {
   struct Foot { double force = 0; bool heel = false, ball = false, any = false; };
 
   Foot measureFoot(const SimTK::State& state, int leg) const;
+  double ankleAheadOfCom(const SimTK::State& state, int leg) const;  // m, along the desired heading
   void computeTargets(const SimTK::State& state);
   double desiredSpeed(double t) const;
   double desiredHeading(double t) const;
@@ -123,6 +138,9 @@ class RunController : public ActorController {
   double lastUpdate_ = 0;
   double kneeRest_ = 0.2;              // rad, the stance knee spring's rest angle
   double comTouchdownHeight_ = 0.95;  // m, COM height at the last touchdown
+  double thrustScale_ = 1.0;          // push-off regulation: × ankle thrust angle and stiffness
+  double vzLiftoff_ = 0;              // m/s, at the last liftoff
+  bool stub_ = false;                 // flight: the swing foot touched the ground behind the COM
   const SimTK::CompliantContactSubsystem* contact_ = nullptr;
   std::vector<SimTK::Vec3> sphereForce_;  // [contact] N, at the last update
 };

@@ -1,0 +1,21 @@
+#!/usr/bin/env python3
+"""One trial of the runner with some constants overridden (the tune.py machinery): prints the
+time without a fall and the mean vx after 1 s; --steps also the per-stance table (steps.py).
+usage: try.py SPEED SECONDS [key=value ...] [--steps] [--keep DIR]"""
+import os, subprocess, sys, tempfile
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tune
+
+args = [a for a in sys.argv[1:] if not a.startswith('--')]
+speed, seconds = float(args[0]), float(args[1])
+text = tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))
+for kv in args[2:]:
+    k, v = kv.split('=')
+    text = tune.set_value(text, k, float(v))
+tmp = tempfile.mkdtemp(prefix='try_run_')
+exe = os.path.join(tune.ROOT, 'build-run/bin/athletics')
+T, mean = tune.trial(exe, tmp, text, speed, seconds)
+print(f'{" ".join(args[2:])}: time {T:.2f} s, mean vx after 1 s {mean:.2f}', flush=True)
+if '--steps' in sys.argv:
+    out = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
+    subprocess.run([sys.executable, os.path.join(tune.ROOT, 'tools/tune_run/steps.py'), out, exe])
