@@ -12,6 +12,7 @@ run:
   stance_duration_initial: 0.22  # s, t_s before a stance has been measured
   # Stance
   toe_contact_fraction: 0.4      # heel-and-toe -> toe at this fraction of the expected stance
+  toe_on_rebound: 0              # 1: also -> toe as soon as the COM rises again (bottom of the bounce)
   knee_touchdown_deg: 20         # start pose (the spring's rest is the measured touchdown angle)
   knee_start_compression_deg: 15 # the start pose: mid-stance, knee this much past touchdown
   start_compliance_time: 0       # s: stance leg relaxed at the start (the start speed makes its foot slide)
@@ -34,6 +35,8 @@ run:
   thrust_adapt_gain: 0.25           # thrust scale += this x (liftoff_vz - vz at liftoff), per stance
   thrust_scale_min: 0.5
   thrust_scale_max: 2.0
+  thrust_energy_cutoff: 0        # 1: stop the push once the vertical energy reaches 1/2 liftoff_vz^2
+  thrust_energy_gain_deg: 0      # extra ankle extension per J/kg of vertical-energy deficit
   start_thrust_scale: 1.0        # thrust scale of the start's half stance
   toe_kp: 1.0
   toe_kd: 0.05

@@ -26,7 +26,7 @@ SPACE = {
     'swing_knee_kp': ('mul', 0.3), 'waist_pitch_deg': ('add', 3), 'pitch_placement_gain': ('add', 0.2),
     # round 3: push-off regulation, swing unfolding, start pose
     'liftoff_vz': ('add', 0.1), 'thrust_vz_gain_deg': ('add', 8), 'thrust_adapt_gain': ('add', 0.25),
-    'swing_unfold_time': ('add', 0.04), 'start_foot_ahead_deg': ('add', 4), 'start_compliance_time': ('add', 0.02), 'start_thrust_scale': ('add', 0.2),
+    'swing_unfold_time': ('add', 0.04), 'start_foot_ahead_deg': ('add', 4), 'start_compliance_time': ('add', 0.02), 'start_thrust_scale': ('add', 0.2), 'thrust_energy_gain_deg': ('add', 5),
     'touchdown_behind_max': ('add', 0.04), 'swing_knee_kd': ('mul', 0.3),
 }
 

@@ -47,6 +47,7 @@ RunParameters loadRunParameters(const std::string& path) {
       {"foot_pitch_touchdown_deg", &p.footPitchTouchdown, true},
       {"stance_duration_initial", &p.stanceDurationInitial, false},
       {"toe_contact_fraction", &p.toeContactFraction, false},
+      {"toe_on_rebound", &p.toeOnRebound, false},
       {"knee_touchdown_deg", &p.kneeTouchdown, true},
       {"knee_start_compression_deg", &p.kneeStartCompression, true},
       {"start_foot_ahead_deg", &p.startFootAhead, true},
@@ -69,6 +70,8 @@ RunParameters loadRunParameters(const std::string& path) {
       {"thrust_scale_min", &p.thrustScaleMin, false},
       {"thrust_scale_max", &p.thrustScaleMax, false},
       {"start_thrust_scale", &p.startThrustScale, false},
+      {"thrust_energy_cutoff", &p.thrustEnergyCutoff, false},
+      {"thrust_energy_gain_deg", &p.thrustEnergyGain, true},
       {"swing_unfold_time", &p.swingUnfoldTime, false},
       {"touchdown_behind_max", &p.touchdownBehindMax, false},
       {"toe_kp", &p.toeKp, false},
@@ -398,9 +401,16 @@ void RunController::computeTargets(const SimTK::State& state) {
     if (st == kToe || st == kUnloading) {
       // Push-off: its strength regulated from the vertical-velocity error (stance to stance:
       // thrustScale_; within the stance: the current vz against the desired liftoff vz).
-      const double extra = std::clamp(p_.thrustVzGain * (p_.liftoffVz - velocity[2]), -0.2, 0.4);
+      // Vertical energy per kg relative to the previous liftoff height against the target.
+      const double zRef = comLiftoffHeight_ > 0 ? comLiftoffHeight_ : comTouchdownHeight_;
+      const double deficit = 0.5 * p_.liftoffVz * p_.liftoffVz - (0.5 * velocity[2] * velocity[2] * (velocity[2] > 0 ? 1 : -1) + kGravity * (com.position[2] - zRef));
+      const double extra = std::clamp(p_.thrustVzGain * (p_.liftoffVz - velocity[2]) + p_.thrustEnergyGain * deficit, -0.2, 0.4);
       target_[A.knee] = p_.kneeThrust;
       target_[A.ankle] = std::min(0.9, p_.ankleThrust * thrustScale_ + extra);
+      if (p_.thrustEnergyCutoff > 0 && deficit <= 0) {  // enough energy for the flight: stop pushing
+        target_[A.knee] = q(A.knee);
+        target_[A.ankle] = q(A.ankle);
+      }
       setGains(A.ankle, p_.ankleThrustKp * thrustScale_, p_.ankleThrustKd);
     } else {
       target_[A.knee] = kneeRest_;
@@ -492,12 +502,15 @@ void RunController::update(const SimTK::State& state) {
       }
       break;
     case kHeel:
-      if (foot.ball) machine_.transition(kHeelToe, t);
-      else if (sinceTouchdown >= p_.toeContactFraction * stanceEstimate_) machine_.transition(kToe, t);
+    case kHeelToe: {
+      // The paper: at a fraction of the expected stance. Optionally as soon as the COM rises
+      // again (the knee spring's rebound has begun): the push then adds to the rebound instead
+      // of coming after it, when the body already vaults over a straight leg.
+      const bool rebound = p_.toeOnRebound > 0 && sinceTouchdown > 2 * p_.loadingTime && com.velocity[2] > 0;
+      if (machine_.current() == kHeel && foot.ball) machine_.transition(kHeelToe, t);
+      else if (sinceTouchdown >= p_.toeContactFraction * stanceEstimate_ || rebound) machine_.transition(kToe, t);
       break;
-    case kHeelToe:
-      if (sinceTouchdown >= p_.toeContactFraction * stanceEstimate_) machine_.transition(kToe, t);
-      break;
+    }
     case kToe:
       if (foot.force < p_.unloadForce) machine_.transition(kUnloading, t);
       break;
@@ -509,6 +522,7 @@ void RunController::update(const SimTK::State& state) {
         const double stance = t - touchdownTime_;
         stanceDurations_.push_back(stance);
         vzLiftoff_ = com.velocity[2];
+        comLiftoffHeight_ = com.position[2];
         thrustScale_ = std::clamp(thrustScale_ + p_.thrustAdaptGain * (p_.liftoffVz - vzLiftoff_), p_.thrustScaleMin, p_.thrustScaleMax);
         stanceEstimate_ = std::clamp(stance, 0.5 * p_.stanceDurationInitial, 2 * p_.stanceDurationInitial);
         liftoffTime_ = t;

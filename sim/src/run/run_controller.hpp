@@ -28,6 +28,7 @@ struct RunParameters {
   double stanceDurationInitial = 0.22; // s, t_s before the first stance has been measured
   // Stance.
   double toeContactFraction = 0.4;   // of the expected stance duration: heel-and-toe → toe
+  double toeOnRebound = 0;           // 1: heel-and-toe → toe also as soon as the COM rises again (vz > 0, the bottom of the bounce)
   double kneeTouchdown = 0.2;        // rad, knee set point at touchdown (the spring's rest)
   double kneeStartCompression = 0.3; // rad, extra knee flexion of the mid-stance start pose
   double startComplianceTime = 0;    // s: the start gives every body the start speed, so the stance foot slides; its leg's servos are relaxed (gains × (t/T)²) for this long so the friction stops the foot, not the body
@@ -47,6 +48,8 @@ struct RunParameters {
   double thrustVzGain = 0.0;         // rad of extra ankle extension per m/s of (liftoffVz − vz) in toe contact
   double thrustAdaptGain = 0.0;      // per m/s: thrust scale += gain × (liftoffVz − vz at liftoff), per stance
   double thrustScaleMin = 0.5, thrustScaleMax = 2.0;
+  double thrustEnergyCutoff = 0;     // 1: in toe contact the thrust stops (ankle, knee hold their angle) once the vertical energy ½vz² + g(z − z_liftoff,prev) reaches ½ liftoffVz²
+  double thrustEnergyGain = 0;       // rad of extra ankle extension per J/kg of vertical-energy deficit
   double startThrustScale = 1.0;     // the thrust scale of the start's half stance
   double touchdownBehindMax = 10;    // m: a load on the swing foot is a touchdown only if its ankle is at most this far behind the COM (else a stub: retract)
   double swingUnfoldTime = 0.0;      // s: the swing knee stays folded until the predicted touchdown is this close
@@ -140,6 +143,7 @@ class RunController : public ActorController {
   double comTouchdownHeight_ = 0.95;  // m, COM height at the last touchdown
   double thrustScale_ = 1.0;          // push-off regulation: × ankle thrust angle and stiffness
   double vzLiftoff_ = 0;              // m/s, at the last liftoff
+  double comLiftoffHeight_ = -1;      // m, COM height at the last liftoff (< 0: not yet)
   bool stub_ = false;                 // flight: the swing foot touched the ground behind the COM
   const SimTK::CompliantContactSubsystem* contact_ = nullptr;
   std::vector<SimTK::Vec3> sphereForce_;  // [contact] N, at the last update
