@@ -120,6 +120,11 @@ SupportPolygon supportPolygon(const SimbodyMatterSubsystem&, const ActorModel& a
   return convexHull(points);
 }
 
+Vec3 bodyAttitude(const Rotation& R_HB) {
+  const Mat33& R = R_HB.asMat33();
+  return Vec3(std::atan2(R(0, 2), R(2, 2)), std::atan2(R(2, 1), R(2, 2)), std::atan2(R(1, 0), R(0, 0)));
+}
+
 TwoLinkSolution solveTwoLink(double upperLength, double lowerLength, double distance) {
   TwoLinkSolution solution;
   const double maxReach = upperLength + lowerLength;

@@ -40,6 +40,11 @@ SupportPolygon convexHull(std::vector<SimTK::Vec2> points);
 SupportPolygon supportPolygon(const SimTK::SimbodyMatterSubsystem& matter, const ActorModel& actor,
                               const SimTK::State& state, const std::vector<int>& segments, double tolerance);
 
+// Pitch (about the frame H's y), roll (about x) and yaw (about z) of a body whose orientation in
+// H is R_HB (H: the heading frame, Z up), rad. Pitch and roll are exact for a body tilted about
+// one axis and good for small combined tilts.
+SimTK::Vec3 bodyAttitude(const SimTK::Rotation& R_HB);
+
 // Planar two-link inverse kinematics (hip–knee–ankle, shoulder–elbow–wrist): the interior
 // flexion of the middle joint and the angle of the upper link from the line to the target,
 // for a target at `distance` (clamped to what the limb can reach). rad.

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "athletics/errors.hpp"
+#include "controller/behaviour_data.hpp"
 
 namespace athletics::sim {
 
@@ -17,25 +18,14 @@ namespace {
 constexpr double kDegToRad = M_PI / 180;
 constexpr double kGravity = 9.80665;
 
-// Pitch (about the heading frame's y), roll (about x) and yaw (about z) of a body, rad.
-Vec3 attitude(const Rotation& R_HB) {
-  const Mat33& R = R_HB.asMat33();
-  return Vec3(std::atan2(R(0, 2), R(2, 2)), std::atan2(R(2, 1), R(2, 2)), std::atan2(R(1, 0), R(0, 0)));
-}
+Vec3 attitude(const Rotation& R_HB) { return bodyAttitude(R_HB); }
 
 double wrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
 
 }  // namespace
 
 RunParameters loadRunParameters(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError({path, 0, 0}, "", "cannot read the run behaviour's data file");
-  } catch (const YAML::Exception& error) {
-    throw InputError({path, error.mark.line + 1, error.mark.column + 1}, "", error.msg);
-  }
+  const YAML::Node root = loadBehaviourData(path, "run");
   RunParameters p;
   struct Field { const char* key; double* value; bool angle; };
   const std::vector<Field> fields = {

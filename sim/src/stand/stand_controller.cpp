@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "athletics/errors.hpp"
+#include "controller/behaviour_data.hpp"
 
 namespace athletics::sim {
 
@@ -30,21 +31,14 @@ double readNumber(const YAML::Node& map, const std::string& key, const std::stri
 
 // Pitch (about the heading frame's y) and roll (about x) of a body, rad.
 Vec2 pitchRoll(const Rotation& R_HB) {
-  const Mat33& R = R_HB.asMat33();
-  return Vec2(std::atan2(R(0, 2), R(2, 2)), std::atan2(R(2, 1), R(2, 2)));
+  const Vec3 attitude = bodyAttitude(R_HB);
+  return Vec2(attitude[0], attitude[1]);
 }
 
 }  // namespace
 
 StandParameters loadStandParameters(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError({path, 0, 0}, "", "cannot read the stand behaviour's data file");
-  } catch (const YAML::Exception& error) {
-    throw InputError({path, error.mark.line + 1, error.mark.column + 1}, "", error.msg);
-  }
+  const YAML::Node root = loadBehaviourData(path, "stand");
   StandParameters parameters;
   for (const auto& pose : root["poses"]) {
     auto& angles = parameters.poses[pose.first.as<std::string>()];
