@@ -9,6 +9,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "athletics/errors.hpp"
 #include "render_test_support.hpp"
@@ -120,6 +122,23 @@ TEST(ExrOutput, LongHeaderTextsAreSplitIntoShortAttributesAndJoinAgain) {
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
   EXPECT_EQ(std::system(("ffmpeg -nostdin -v error -i '" + path + "' -f null - >/dev/null 2>&1").c_str()), 0)
       << "ffmpeg cannot read " << path;
+}
+
+// The tools compositors use read the stored golden frame: OpenImageIO's oiiotool lists every
+// channel with its type, exrheader the header (both from Debian: openimageio-tools, openexr).
+TEST(ExrOutput, FramesOpenInOiiotoolAndExrheader) {
+  const std::string frame = std::string(ATHLETICS_SOURCE_DIR) + "/tests/render/golden/tiny.0012.exr";
+  if (std::system("command -v oiiotool >/dev/null 2>&1") != 0) GTEST_SKIP() << "oiiotool is not installed";
+  const std::string listing = testing_support::renderTempDir("exr_tools") + "/oiiotool.txt";
+  ASSERT_EQ(std::system(("oiiotool --info -v '" + frame + "' > '" + listing + "' 2>&1").c_str()), 0);
+  std::ifstream in(listing);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* channel : {"R (half)", "G (half)", "B (half)", "A (half)", "Z (float)", "id (float)", "N.X (float)",
+                              "N.Y (float)", "N.Z (float)", "P.X (float)", "P.Y (float)", "P.Z (float)"})
+    EXPECT_NE(text.find(channel), std::string::npos) << channel << " missing from:\n" << text;
+  EXPECT_NE(text.find("athletics/frame: 12"), std::string::npos) << text;
+  if (std::system("command -v exrheader >/dev/null 2>&1") == 0)
+    EXPECT_EQ(std::system(("exrheader '" + frame + "' >/dev/null 2>&1").c_str()), 0);
 }
 
 TEST(ExrOutput, AnUnwritableTargetIsARunError) {
