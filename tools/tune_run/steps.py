@@ -5,6 +5,9 @@ about y (forward pitch > 0), and the stance hip pitch torque (peak, and the frac
 stance spent at the 250 N m limit).
 usage: steps.py CACHE.h5 [ATHLETICS_BIN]"""
 import csv, io, math, subprocess, sys
+import os
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cache_events import touchdowns_and_liftoffs
 
 cache = sys.argv[1]
 exe = sys.argv[2] if len(sys.argv) > 2 else 'build-run/bin/athletics'
@@ -23,12 +26,7 @@ def pitch(r):
 t = [g(r, 'time') for r in data]
 def at(time):
     return min(range(len(t)), key=lambda i: abs(t[i] - time))
-ev = subprocess.run([exe, 'inspect', cache, '--events'], capture_output=True, text=True).stdout.split('\n')
-td, lo = [], []
-for line in ev:
-    p = line.split()
-    if len(p) >= 5 and p[2] == 'flight' and p[4] == 'loading': td.append(float(p[0]))
-    if len(p) >= 5 and p[2] == 'unloading' and p[4] == 'flight': lo.append(float(p[0]))
+td, lo = touchdowns_and_liftoffs(exe, cache)
 # The start is in mid-stance on the left leg.
 stances = []
 for d in [0.0] + td:

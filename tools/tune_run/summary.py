@@ -2,6 +2,9 @@
 """Summarise a run cache: COM height/speed per 0.25 s, stride figures, final state.
 usage: summary.py CACHE.h5 [ATHLETICS_BIN] [--every S]"""
 import csv, io, subprocess, sys, math
+import os
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cache_events import touchdowns_and_liftoffs
 
 cache = sys.argv[1]
 exe = sys.argv[2] if len(sys.argv) > 2 and not sys.argv[2].startswith('--') else 'build-run/bin/athletics'
@@ -27,12 +30,7 @@ def mean(a, b):
     return sum(vx[i] for i in idx) / max(1, len(idx))
 print(f"duration {T:.2f} s; mean vx over last half {mean(T/2, T):.3f} m/s; over all {mean(0, T):.3f}")
 # stride figures from events
-ev = subprocess.run([exe, 'inspect', cache, '--events'], capture_output=True, text=True).stdout.split('\n')
-td, lo = [], []
-for line in ev:
-    p = line.split()
-    if len(p) >= 5 and p[2] == 'flight' and p[4] == 'loading': td.append(float(p[0]))
-    if len(p) >= 5 and p[2] == 'unloading' and p[4] == 'flight': lo.append(float(p[0]))
+td, lo = touchdowns_and_liftoffs(exe, cache)
 stance = [l - d for d in td for l in lo if l > d and not any(d < d2 < l for d2 in td)]
 flight = [d - l for l in lo for d in td if d > l and not any(l < l2 < d for l2 in lo)]
 if td and len(td) > 2:

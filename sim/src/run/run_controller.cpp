@@ -323,7 +323,16 @@ void RunController::computeTargets(const SimTK::State& state) {
     if (dof < 0) return;
     targetKp_[dof] = kpPerKg * mass;
     targetKd_[dof] = kdPerKg * mass;
+  };  // A leg in the air (the active leg in flight, the idle leg always): the swing gains.
+  const auto setSwingGains = [&](const LegDofs& leg) {
+    setGains(leg.hipPitch, p_.swingHipKp, p_.swingHipKd);
+    setGains(leg.hipRoll, p_.swingHipKp, p_.swingHipKd);
+    setGains(leg.hipYaw, p_.swingHipKp * 0.2, p_.swingHipKd * 0.2);
+    setGains(leg.knee, p_.swingKneeKp, p_.swingKneeKd);
+    setGains(leg.ankle, p_.swingAnkleKp, p_.swingAnkleKd);
+    setGains(leg.toe, p_.toeKp * 0.2, p_.toeKd * 0.2);
   };
+
 
   const int a = active_, idle = 1 - active_;
   const double side[2] = {1, -1};  // +y is the left
@@ -373,12 +382,7 @@ void RunController::computeTargets(const SimTK::State& state) {
     // The toes must not land with the heel: the foot pitched up by footPitchTouchdown.
     target_[A.ankle] = p_.footPitchTouchdown - (p_.bodyPitch + target_[A.hipPitch] + target_[A.knee]);
     if (A.toe >= 0) target_[A.toe] = 0;
-    setGains(A.hipPitch, p_.swingHipKp, p_.swingHipKd);
-    setGains(A.hipRoll, p_.swingHipKp, p_.swingHipKd);
-    setGains(A.hipYaw, p_.swingHipKp * 0.2, p_.swingHipKd * 0.2);
-    setGains(A.knee, p_.swingKneeKp, p_.swingKneeKd);
-    setGains(A.ankle, p_.swingAnkleKp, p_.swingAnkleKd);
-    setGains(A.toe, p_.toeKp * 0.2, p_.toeKd * 0.2);
+    setSwingGains(A);
   } else {
     // Stance: the hip's set point follows the joint (the attitude servo in command() takes
     // over); the knee a spring; the ankle compliant until toe contact, then thrust.
@@ -420,12 +424,7 @@ void RunController::computeTargets(const SimTK::State& state) {
   target_[I.knee] = p_.idleKnee;
   target_[I.ankle] = p_.idleAnkle;
   if (I.toe >= 0) target_[I.toe] = 0;
-  setGains(I.hipPitch, p_.swingHipKp, p_.swingHipKd);
-  setGains(I.hipRoll, p_.swingHipKp, p_.swingHipKd);
-  setGains(I.hipYaw, p_.swingHipKp * 0.2, p_.swingHipKd * 0.2);
-  setGains(I.knee, p_.swingKneeKp, p_.swingKneeKd);
-  setGains(I.ankle, p_.swingAnkleKp, p_.swingAnkleKd);
-  setGains(I.toe, p_.toeKp * 0.2, p_.toeKd * 0.2);
+  setSwingGains(I);
 
   // Arms (equation 6): each shoulder swings with the opposite hip; elbows with the shoulder.
   for (int s = 0; s < 2; ++s) {
