@@ -4,13 +4,16 @@
 // One core: the stage is serial; the program pins itself to one CPU so a second core running
 // someone else's job does not lend it time.
 //
-//   build/bin/bench_sim_run [--seconds 20] [--speed 4] [--cpu 0]
+//   build/bin/bench_sim_run [--seconds 20] [--speed 4] [--cpu 0] [--upright-only]
 //
 // Two runs of the same shot, because the runner may fall (docs/running.md):
 //  1. allow_fall: false — the stage stops at the fall as it would in production; this gives
 //     the time to the fall and the real-time factor while the runner is up;
 //  2. allow_fall: true — the whole request (20 s), the fallen body included; the real-time
 //     factor over it is not a running figure once the runner is down, so both are printed.
+// --upright-only skips run 2 (integrator experiments: did it fall, how fast, how much work).
+// Each run prints a digest of its recording: a speed-up that keeps the physics and the control
+// laws keeps the digest (and the integrator's counts) unchanged, to the bit.
 // Figures go to BENCHMARKS.md ("Sim: running") with the command and the machine.
 #include <sched.h>
 #include <unistd.h>
@@ -18,6 +21,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -89,6 +94,25 @@ Run simulate(const athletics::Shot& shot, const std::string& dir) {
   return run;
 }
 
+// FNV-1a over the recorded motion (times, body poses, joint angles and torques, contact forces).
+std::uint64_t recordingDigest(const athletics::SimRecording& recording) {
+  std::uint64_t hash = 1469598103934665603ull;
+  const auto add = [&](const std::vector<double>& values) {
+    for (double v : values) {
+      unsigned char bytes[sizeof v];
+      std::memcpy(bytes, &v, sizeof v);
+      for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ull;
+    }
+  };
+  add(recording.time);
+  for (const athletics::ActorTrack& actor : recording.actors) {
+    for (const athletics::BodyTrack& body : actor.bodies) { add(body.position); add(body.orientation); }
+    for (const athletics::JointTrack& joint : actor.joints) { add(joint.angle); add(joint.torque); }
+    for (const athletics::ContactTrack& contact : actor.contacts) add(contact.force);
+  }
+  return hash;
+}
+
 // Wall time at which the run reached simulated time t (from the progress calls).
 double wallAt(const Run& run, double t) {
   for (const auto& [simulated, wall] : run.progress)
@@ -115,13 +139,15 @@ bool reportAudit(const char* what, const athletics::SimRecording& recording) {
 int main(int argc, char** argv) {
   double seconds = 20, speed = 4;
   int cpu = 0;
+  bool uprightOnly = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--seconds" && i + 1 < argc) seconds = std::atof(argv[++i]);
     else if (arg == "--speed" && i + 1 < argc) speed = std::atof(argv[++i]);
     else if (arg == "--cpu" && i + 1 < argc) cpu = std::atoi(argv[++i]);
+    else if (arg == "--upright-only") uprightOnly = true;
     else {
-      std::fprintf(stderr, "usage: bench_sim_run [--seconds S] [--speed V] [--cpu N (-1: do not pin)]\n");
+      std::fprintf(stderr, "usage: bench_sim_run [--seconds S] [--speed V] [--cpu N (-1: do not pin)] [--upright-only]\n");
       return 2;
     }
   }
@@ -138,7 +164,7 @@ int main(int argc, char** argv) {
 
   std::printf("run at %.2f m/s, %.1f s requested, the man (runner)\n", speed, seconds);
   const Run upright = simulate(runShot(seconds, speed, false), dir);
-  const Run whole = simulate(runShot(seconds, speed, true), dir);
+  const Run whole = uprightOnly ? Run{} : simulate(runShot(seconds, speed, true), dir);
   std::filesystem::remove_all(dir);
 
   bool audits = true;
@@ -151,7 +177,10 @@ int main(int argc, char** argv) {
     std::printf("  ran %.3f s before the fall, in %.3f s wall: %.2fx real time while upright\n", upright.reached,
                 upright.wall, upright.reached / upright.wall);
   }
+  if (!upright.integratorStats.empty()) std::printf("  %s\n", upright.integratorStats.c_str());
+  std::printf("  recording digest %016llx\n", static_cast<unsigned long long>(recordingDigest(upright.recording)));
   audits = reportAudit("until the stop", upright.recording) && audits;
+  if (uprightOnly) return audits ? 0 : 1;
 
   std::printf("2. allow_fall: true (the whole request)\n");
   if (!whole.failure.empty()) std::printf("  stopped: %s\n", whole.failure.c_str());
@@ -169,6 +198,7 @@ int main(int argc, char** argv) {
   std::printf("  %zu samples at %g Hz, %ld control ticks\n", samples, sampleRate, ticks);
   std::printf("  %s\n", whole.integratorStats.empty() ? "(no integrator statistics: the run did not finish)"
                                                       : whole.integratorStats.c_str());
+  std::printf("  recording digest %016llx\n", static_cast<unsigned long long>(recordingDigest(whole.recording)));
   audits = reportAudit("whole run", whole.recording) && audits;
   std::printf("target: 10x real time or faster on a 20 s run at 4 m/s with the audit holding\n");
   return audits ? 0 : 1;

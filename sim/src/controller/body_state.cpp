@@ -7,14 +7,74 @@ namespace athletics::sim {
 
 using namespace SimTK;
 
+namespace {
+
+// One body's state-cache entries, looked up once. Every MobilizedBody accessor finds its cache
+// entry afresh (a dynamic_cast and a stage check), and the whole-body sums below run inside
+// every force evaluation (the run controller's command()): written with the convenience
+// accessors they made 27 lookups per body per call, ~11 % of the running benchmark's time.
+// The arithmetic is that of Simbody's inline operators (findStationLocationInGround,
+// findStationVelocityInGround, calcBodyMomentumAboutBodyMassCenterInGround), in the same order,
+// so the results are the same to the bit.
+struct BodyCache {
+  const SimTK::MassProperties& mass;
+  const Transform& X_GB;
+};
+
+BodyCache bodyCache(const MobilizedBody& body, const State& state) {
+  return {body.getBodyMassProperties(state), body.getBodyTransform(state)};
+}
+
+Vec3 comPosition(const ActorModel& actor, const State& state) {
+  Vec3 position(0);
+  double mass = 0;
+  for (const MobilizedBody& body : actor.bodies) {
+    const BodyCache b = bodyCache(body, state);
+    const double m = b.mass.getMass();
+    position += m * (b.X_GB * b.mass.getMassCenter());
+    mass += m;
+  }
+  position /= mass;
+  return position;
+}
+
+// v + w × (R s): findStationVelocityInGround for station s of a body with spatial velocity V_GB.
+Vec3 stationVelocity(const Transform& X_GB, const SpatialVec& V_GB, const Vec3& station) {
+  const Vec3 r = X_GB.R() * station;
+  return V_GB[1] + V_GB[0] % r;
+}
+
+// Angular momentum about comPosition, and (if wanted) the inertia about it, both world axes.
+Vec3 momentumAbout(const ActorModel& actor, const State& state, const Vec3& com, Mat33* inertia) {
+  Vec3 momentum(0);
+  for (const MobilizedBody& body : actor.bodies) {
+    const BodyCache b = bodyCache(body, state);
+    const SpatialVec& V_GB = body.getBodyVelocity(state);
+    // The body's central inertia in world axes; its momentum about its own mass centre
+    // (angular, linear), shifted to the actor's.
+    const Inertia I_Bc_G = b.mass.calcCentralInertia().reexpress(~b.X_GB.R());
+    const Vec3 angular = I_Bc_G * V_GB[0];
+    const Vec3 linear = b.mass.getMass() * stationVelocity(b.X_GB, V_GB, b.mass.getMassCenter());
+    const Vec3 bodyCom = b.X_GB * b.mass.getMassCenter();
+    momentum += angular + cross(bodyCom - com, linear);
+    if (inertia) {
+      const Vec3 r = bodyCom - com;
+      *inertia += I_Bc_G.toMat33() + b.mass.getMass() * (dot(r, r) * Mat33(1) - r * ~r);
+    }
+  }
+  return momentum;
+}
+
+}  // namespace
+
 CenterOfMass actorCenterOfMass(const SimbodyMatterSubsystem&, const ActorModel& actor, const State& state) {
   CenterOfMass com{Vec3(0), Vec3(0)};
   double mass = 0;
   for (const MobilizedBody& body : actor.bodies) {
-    const double m = body.getBodyMass(state);
-    const Vec3 station = body.getBodyMassCenterStation(state);
-    com.position += m * body.findStationLocationInGround(state, station);
-    com.velocity += m * body.findStationVelocityInGround(state, station);
+    const BodyCache b = bodyCache(body, state);
+    const double m = b.mass.getMass();
+    com.position += m * (b.X_GB * b.mass.getMassCenter());
+    com.velocity += m * stationVelocity(b.X_GB, body.getBodyVelocity(state), b.mass.getMassCenter());
     mass += m;
   }
   com.position /= mass;
@@ -33,30 +93,14 @@ Vec3 actorCenterOfMassAcceleration(const SimbodyMatterSubsystem&, const ActorMod
   return acceleration / mass;
 }
 
-Vec3 actorAngularMomentum(const SimbodyMatterSubsystem& matter, const ActorModel& actor, const State& state) {
-  const CenterOfMass com = actorCenterOfMass(matter, actor, state);
-  Vec3 momentum(0);
-  for (const MobilizedBody& body : actor.bodies) {
-    // Each body's momentum about its own mass centre (angular, linear), shifted to the actor's.
-    const SpatialVec h = body.calcBodyMomentumAboutBodyMassCenterInGround(state);
-    const Vec3 bodyCom = body.findStationLocationInGround(state, body.getBodyMassCenterStation(state));
-    momentum += h[0] + cross(bodyCom - com.position, h[1]);
-  }
-  return momentum;
+Vec3 actorAngularMomentum(const SimbodyMatterSubsystem&, const ActorModel& actor, const State& state) {
+  return momentumAbout(actor, state, comPosition(actor, state), nullptr);
 }
 
-Vec3 actorAverageAngularVelocity(const SimbodyMatterSubsystem& matter, const ActorModel& actor, const State& state) {
-  const Vec3 com = actorCenterOfMass(matter, actor, state).position;
+Vec3 actorAverageAngularVelocity(const SimbodyMatterSubsystem&, const ActorModel& actor, const State& state) {
   Mat33 inertia(0);
-  for (const MobilizedBody& body : actor.bodies) {
-    const SimTK::MassProperties& mass = body.getBodyMassProperties(state);
-    const Rotation& R = body.getBodyRotation(state);
-    const Vec3 r = body.findStationLocationInGround(state, mass.getMassCenter()) - com;
-    // The body's central inertia in world axes, shifted to the actor's centre of mass.
-    const Mat33 central = mass.calcCentralInertia().reexpress(~R).toMat33();
-    inertia += central + mass.getMass() * (dot(r, r) * Mat33(1) - r * ~r);
-  }
-  return inertia.invert() * actorAngularMomentum(matter, actor, state);
+  const Vec3 momentum = momentumAbout(actor, state, comPosition(actor, state), &inertia);
+  return inertia.invert() * momentum;
 }
 
 double SupportPolygon::signedDistance(const Vec2& p) const {

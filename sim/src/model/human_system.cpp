@@ -59,10 +59,8 @@ class ServoForce : public Force::Custom::Implementation {
   void calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
     for (const ActorModel& actor : shot_.actors()) {
       shot_.servoTorques(state, actor, torques_, commands_);
-      for (std::size_t i = 0; i < actor.dofs.size(); ++i) {
-        const DofHandle& dof = actor.dofs[i];
-        shot_.matter().getMobilizedBody(dof.body).applyOneMobilityForce(state, dof.coordinate, torques_[i], mobilityForces);
-      }
+      // What MobilizedBody::applyOneMobilityForce adds, without its per-call index lookup.
+      for (std::size_t i = 0; i < actor.dofs.size(); ++i) mobilityForces[actor.dofs[i].u] += torques_[i];
     }
   }
   Real calcPotentialEnergy(const State&) const override { return 0; }
@@ -138,7 +136,14 @@ ShotSystem::ShotSystem(const Shot& shot, const std::string& projectRoot)
 
   Force::Custom(forces_, new ServoForce(*this));
   if (!shot.disturbances.empty()) Force::Custom(forces_, new DisturbanceForce(*this, shot));
-  system_.realizeTopology();
+  // The default state is realized through Stage::Model, where the q and u layout is fixed.
+  const State& defaults = system_.realizeTopology();
+  for (ActorModel& model : actors_)
+    for (DofHandle& dof : model.dofs) {
+      const MobilizedBody& body = matter_.getMobilizedBody(dof.body);
+      dof.q = QIndex(body.getFirstQIndex(defaults) + dof.coordinate);
+      dof.u = UIndex(body.getFirstUIndex(defaults) + dof.coordinate);
+    }
 }
 
 void ShotSystem::addActor(const Actor& actor, const std::string& projectRoot) {
@@ -189,7 +194,7 @@ void ShotSystem::addActor(const Actor& actor, const std::string& projectRoot) {
     for (std::size_t d = 0; d < joint.dofs.size(); ++d) {
       const DofDescription& dof = joint.dofs[d];
       model.jointDofs.back().push_back(static_cast<int>(model.dofs.size()));
-      model.dofs.push_back({mobod.getMobilizedBodyIndex(), static_cast<int>(d), jointIndex, &dof});
+      model.dofs.push_back({mobod.getMobilizedBodyIndex(), static_cast<int>(d), jointIndex, &dof, {}, {}});  // q, u: set once the system is built
       Force::MobilityLinearStop(forces_, mobod, MobilizerQIndex(static_cast<int>(d)), kLimitStiffness,
                                 kLimitDissipation, dof.minRad, dof.maxRad);
     }
@@ -350,11 +355,16 @@ void ShotSystem::servoTorques(const State& state, const ActorModel& actor, std::
                               std::vector<ServoCommand>& commands) const {
   actor.controller->command(state, commands);
   torques.resize(actor.dofs.size());
+  // The whole q and u once, not MobilizedBody::getOneQ/getOneU per DOF (each looks up the
+  // mobilizer's slot in the state cache). A plain read of the State's vectors: its inline
+  // code that touches cache entries (State::updU() and the like) must not be used here (see
+  // setStartVelocity), but these getters only return a member.
+  const Vector& qs = matter_.getQ(state);
+  const Vector& us = matter_.getU(state);
   for (std::size_t i = 0; i < actor.dofs.size(); ++i) {
     const DofHandle& dof = actor.dofs[i];
-    const MobilizedBody& body = matter_.getMobilizedBody(dof.body);
-    const double angle = body.getOneQ(state, dof.coordinate);
-    const double rate = body.getOneU(state, dof.coordinate);
+    const double angle = qs[dof.q];
+    const double rate = us[dof.u];
     const ServoCommand& c = commands[i];
     const double tau = c.kp * (c.angle - angle) + c.kd * (c.velocity - rate);  // equation 7
     const double limit = dof.description->torqueLimit;

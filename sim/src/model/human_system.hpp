@@ -26,6 +26,12 @@ struct DofHandle {
   int coordinate = 0;            // index into the mobilizer's q (and u: q̇ = u for these joints)
   int joint = 0;                 // index into ActorModel::joints
   const DofDescription* description = nullptr;
+  // The coordinate's place in the matter subsystem's q and u, for the servo force, which reads
+  // and applies all of them in every force evaluation. Set by ShotSystem's constructor from the
+  // default Model-stage choices (a quaternion for the pelvis's Free mobilizer); a state with
+  // other Model-stage choices (setUseEulerAngles) has another layout.
+  SimTK::QIndex q;
+  SimTK::UIndex u;
 };
 
 // What the servos are told, per DOF, by a controller (equation 7).
