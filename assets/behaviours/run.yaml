@@ -80,8 +80,28 @@ run:
   stop_deceleration: 1.0         # m/s^2, the desired speed ramps down to 0 at this rate
   stop_speed_gain: 0.047         # s: equation 2's k while stopping (each step brakes harder)
   stop_final_speed: 2.0          # m/s: a slower touchdown is the last step (no push-off; the other foot comes down beside it)
-  stop_handover_speed: 1.5       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over
+  stop_handover_speed: 0.4       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over
   stop_handover_time: 0.3        # s, servo commands blend from the runner's to the stand's
+  stop_rise_time: 1.0            # s: the stand behaviour straightens the legs from the stop's crouch over this time
+  stop_capture_gain: 1.0         # the stop's walking steps put the heel this x the capture point offset v sqrt(h/g) ahead of the hip
+  stop_body_pitch_deg: -6        # the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
+  stop_hip_kp: 20.0              # their stance hip (attitude servo)
+  stop_hip_kd: 3.0
+  stop_max_reach: 0.35           # m, but no further (the friction must hold the braking leg)
+  stop_reach_com_behind: 0.05    # m: a stop step's idle foot comes down once the stance ankle is at most this far ahead of the COM
+  step_leg_length: 0.86657          # m, hip to ankle at a walking step's touchdown (the start's first, the stop's)
+  stop_knee_kp: 20.0             # the knee in the stop's walking steps: stiff, it holds the body
+  stop_knee_kd: 1.5
+  # Standing start (start.speed 0): the stand behaviour leans the body forward, then the left
+  # leg pushes off and the right swings through; the desired speed ramps up from 0
+  start_lean_time: 0.67345           # s: the set phase moves the stand behaviour's COM target forward over this time
+  start_com_shift: 0.09429           # m: by this much
+  start_step_com_ahead: 0.06218     # m: COM this far ahead of the ankles starts the first step
+  start_acceleration: 1.74687        # m/s^2: the desired speed's ramp up from 0 after the first step
+  start_thrust_deg: 9.70416            # the first push-off's ankle plantarflexion set point
+  start_knee_kp: 21.1758            # the knee in the first (walking) stance: stiff
+  start_knee_kd: 1.5
+  start_push_com_ahead: 0.2559      # m: the first stance pushes once the COM is this far ahead of its ankle (behind it, the push brakes)
   # Set points (equation 7 trajectories) and contact detection
   set_point_bandwidth: 60        # rad/s, critically damped set-point follower
   gain_blend_time: 0.03          # s
@@ -94,7 +114,20 @@ run:
 # speed, held beyond the ends). 4.0: tools/tune_run/cmaes.py run f4 (4 m/s only, 20 s trials,
 # speed weight 3, from run e4's best; log tools/tune_run/results/s2_cmaes_f4_*), generation 1.
 by_speed:
-  - speed: 3.0                 # the base set, as tuned for 2.5-3 m/s
+  - speed: 1.5                 # jogging: the standing start's acceleration and the stop's last steps
+    leg_length_touchdown: 0.8445
+    stance_duration_initial: 0.12919
+    liftoff_vz: 0.72798
+    idle_knee_deg: 56.3788
+    swing_unfold_time: 0.07811
+    hip_stance_kp: 17.9991
+    hip_stance_kd: 4.52027
+    knee_stance_kp: 9.78126
+    ankle_thrust_deg: 32.5723
+    body_pitch_deg: 11.7533
+    speed_gain: 0.04094
+  - speed: 2.5                 # the base set, as tuned for 2.5-3 m/s
+  - speed: 3.0                 # the base set
   - speed: 4.0
     speed_integral_gain: 0.170924
     speed_integral_limit: 0.163929

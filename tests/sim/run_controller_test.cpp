@@ -135,5 +135,37 @@ TEST(RunStateMachine, StancePhasesLiftoffAndTouchdownInFigure3Order) {
   EXPECT_GE(toe, 2);
 }
 
+// The standing start (start.speed 0): the stand behaviour leans the body forward ('start'),
+// the left foot pushes once the COM is ahead of it while the right swings through and lands
+// (a walking step: the left stance ends in the right's loading, no flight), then the runner
+// runs: flights, and the COM well on its way after 3.5 s, without a fall.
+TEST(RunStandingStart, LeansTakesAWalkingStepAndRuns) {
+  const Shot shot = run_testing::runShot("run_standing_start", 3.5,
+                                         "    start: {speed: 0}\n"
+                                         "    choreography:\n      - {time: 0, speed: 3.0, ramp: 0}\n");
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  const SimRecording recording = runSimulation(shot, config);  // a fall throws
+  const std::vector<StateEvent>& events = recording.actors.at(0).events;
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events[0].from, "start");
+  EXPECT_GT(events[0].time, 0.3);  // the lean takes a while
+  EXPECT_LT(events[0].time, 1.5);
+  bool walkingStep = false;
+  int flights = 0;
+  for (std::size_t i = 1; i < events.size(); ++i) {
+    const StateEvent& e = events[i];
+    if (e.to == "loading" && e.from != "flight" && flights == 0) walkingStep = true;
+    flights += e.to == "flight" && e.from == "unloading";
+  }
+  EXPECT_TRUE(walkingStep) << "the first step lands before the left foot leaves the ground";
+  EXPECT_GE(flights, 3);
+  const std::vector<double>& com = recording.actors.at(0).com;
+  const double x = com[com.size() - 3];
+  EXPECT_GT(x, 3.0) << "COM x at the end";
+  const double startX = com[0];
+  EXPECT_LT(std::abs(startX), 0.1);
+}
+
 }  // namespace
 }  // namespace athletics::sim

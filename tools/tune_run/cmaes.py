@@ -15,7 +15,7 @@ import tune
 
 def decode(text, params, base, x):
     for p, b, xi in zip(params, base, x):
-        kind, step = tune.SPACE[p]
+        kind, step = tune.space(p)
         value = b * math.exp(step * xi) if kind == 'mul' else b + step * xi
         text = tune.set_value(text, p, value)
     return text

@@ -13,7 +13,7 @@ out = subprocess.run([exe, 'inspect', cache, '--csv'] + chan + ['--from', str(t0
 rows = list(csv.reader(io.StringIO(out)))
 head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
 col = {h.split('/')[-1]: i for i, h in enumerate(head)}
-names = ['flight', 'load', 'heel', 'h+t', 'toe', 'unld']
+names = ['flight', 'load', 'heel', 'h+t', 'toe', 'unld', 'stand', 'start']
 d = math.degrees
 print(" t     st    vx    vz   comz  Fz    hipLp hipRp hipLr kneL kneR ankL ankR  pitch roll  tqAnkL tqAnkR tqKnL tqKnR")
 nxt = t0

@@ -14,8 +14,11 @@ for kv in args[2:]:
     text = tune.set_value(text, k, float(v))
 tmp = tempfile.mkdtemp(prefix='try_run_')
 exe = os.path.join(tune.ROOT, 'build-run/bin/athletics')
-T, mean = tune.trial(exe, tmp, text, speed, seconds)
-print(f'{" ".join(args[2:])}: time {T:.2f} s, mean vx after 1 s {mean:.2f}', flush=True)
+result = tune.trial(exe, tmp, text, speed, seconds)
+if len(result) == 3:  # TUNE_STOP: time, mean |vx| over the last 2 s, ended in 'stand'
+    print(f'{" ".join(args[2:])}: time {result[0]:.2f} s, mean |vx| over the last 2 s {result[1]:.2f}, stand {result[2]:.0f}', flush=True)
+else:
+    print(f'{" ".join(args[2:])}: time {result[0]:.2f} s, mean vx after 1 s {result[1]:.2f}', flush=True)
 if '--steps' in sys.argv:
     out = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
     subprocess.run([sys.executable, os.path.join(tune.ROOT, 'tools/tune_run/steps.py'), out, exe])

@@ -32,20 +32,44 @@ SPACE = {
     'stance_momentum_gain': ('add', 0.2), 'swing_torque_compensation': ('add', 0.25),
     'placement_actual_attitude': ('add', 0.25), 'touchdown_pitch_gain': ('add', 0.1), 'thrust_com_ahead': ('add', 0.05),
     'knee_thrust_weight': ('add', 0.25), 'speed_integral_gain': ('add', 0.1), 'speed_integral_limit': ('add', 0.04),
+    # session 3: the standing start
+    'start_lean_time': ('add', 0.15), 'start_com_shift': ('add', 0.03), 'start_step_com_ahead': ('add', 0.03),
+    'start_thrust_deg': ('add', 5), 'start_push_com_ahead': ('add', 0.05), 'step_leg_length': ('add', 0.02),
+    'start_knee_kp': ('mul', 0.3), 'stop_knee_kp': ('mul', 0.3), 'stop_capture_gain': ('add', 0.15), 'start_acceleration': ('add', 0.3), 'stop_max_reach': ('add', 0.05), 'stop_reach_com_behind': ('add', 0.04),
+    'stop_final_speed': ('add', 0.3), 'stop_deceleration': ('add', 0.3), 'stop_speed_gain': ('add', 0.03), 'stop_handover_speed': ('add', 0.2), 'stop_knee_kd': ('mul', 0.3), 'stop_body_pitch_deg': ('add', 4), 'stop_hip_kp': ('mul', 0.3), 'stop_hip_kd': ('mul', 0.3), 'stop_handover_time': ('add', 0.2), 'stop_rise_time': ('add', 0.3),
 }
 
 def read_yaml(path):
     return open(path).read()
 
+def section(text, key):
+    """A key 'KEY' is the base set's (the `run:` map); 'v1.5:KEY' the `by_speed` entry at 1.5 m/s.
+    Returns (start, end, bare key) of the text span holding it."""
+    if ':' not in key:
+        start = text.index('\nrun:')
+        end = text.find('\nby_speed:')
+        return start, (end if end >= 0 else len(text)), key
+    speed, bare = key.split(':', 1)
+    m = re.search(r'^\s*- speed:\s*%s\b' % re.escape(speed[1:]), text, flags=re.M)
+    if not m: raise KeyError(key)
+    nxt = re.search(r'^\s*- speed:', text[m.end():], flags=re.M)
+    return m.start(), (m.end() + nxt.start() if nxt else len(text)), bare
+
 def set_value(text, key, value):
-    new, n = re.subn(r'^(\s*%s:\s*)([-+0-9.eE]+)' % re.escape(key), lambda m: m.group(1) + ('%.6g' % value), text, flags=re.M)
+    a, b, bare = section(text, key)
+    new, n = re.subn(r'^(\s*%s:\s*)([-+0-9.eE]+)' % re.escape(bare), lambda m: m.group(1) + ('%.6g' % value), text[a:b], flags=re.M)
     if n != 1: raise KeyError(key)
-    return new
+    return text[:a] + new + text[b:]
 
 def get_value(text, key):
-    m = re.search(r'^\s*%s:\s*([-+0-9.eE]+)' % re.escape(key), text, flags=re.M)
+    a, b, bare = section(text, key)
+    m = re.search(r'^\s*%s:\s*([-+0-9.eE]+)' % re.escape(bare), text[a:b], flags=re.M)
     if not m: raise KeyError(key)
     return float(m.group(1))
+
+def space(key):
+    """The search kind and step of a key (a by_speed key 'v1.5:KEY' has KEY's)."""
+    return SPACE[key.split(':', 1)[-1]]
 
 def make_root(tmp, text):
     root = os.path.join(tmp, 'root')
@@ -80,6 +104,10 @@ def trial(exe, tmp, text, speed, seconds):
     root = make_root(tmp, text)
     shot = os.path.join(tmp, 'shot.yaml')
     text_shot = SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed)
+    if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds
+        text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
+    if os.environ.get('TUNE_STANDING'):  # the standing start: at rest, the desired speed ramps up from the first step
+        text_shot = text_shot.replace('start: {position: [0, 0], heading: 0, speed: %s}' % speed, 'start: {position: [0, 0], heading: 0, speed: 0}')
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
     text_shot = text_shot.replace('GROUND_DISSIPATION', os.environ.get('TUNE_GROUND_DISSIPATION', '1.0'))
     open(shot, 'w').write(text_shot)
@@ -90,19 +118,28 @@ def trial(exe, tmp, text, speed, seconds):
                    capture_output=True, text=True)
     out = cache if os.path.exists(cache) else failed
     if not os.path.exists(out): return 0.0, 0.0
-    csvtext = subprocess.run([exe, 'inspect', out, '--csv', 'actors/man/com_velocity'], capture_output=True, text=True).stdout
+    csvtext = subprocess.run([exe, 'inspect', out, '--csv', 'actors/man/com_velocity', 'actors/man/state'], capture_output=True, text=True).stdout
     rows = list(csv.reader(io.StringIO(csvtext)))[1:]
     t = [float(r[0]) for r in rows]; vx = [float(r[1]) for r in rows]
     T = t[-1] if t else 0.0
-    late = [v for tt, v in zip(t, vx) if tt >= 1.0]
+    if os.environ.get('TUNE_STOP'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
+        late = [abs(v) for tt, v in zip(t, vx) if tt >= T - 2.0]
+        standing = 1.0 if rows and int(float(rows[-1][-1])) == 6 else 0.0
+        return T, (sum(late) / len(late) if late else 0.0), standing
+    late = [v for tt, v in zip(t, vx) if tt >= float(os.environ.get('TUNE_MEAN_FROM', '1.0'))]
     mean = sum(late) / len(late) if late else 0.0
     return T, mean
 
 def score(exe, tmp, text, speeds, seconds):
     total, detail = 0.0, []
     for v in speeds:
+        if os.environ.get('TUNE_STOP'):  # time without a fall, stillness at the end, and 2 for ending in 'stand'
+            T, still, standing = trial(exe, tmp, text, v, seconds)
+            total += T - 2.0 * still + 2.0 * standing
+            detail.append({'speed': v, 'time': round(T, 3), 'late_speed': round(still, 3), 'stand': standing})
+            continue
         T, mean = trial(exe, tmp, text, v, seconds)
-        err = abs(mean - v) / v if T > 1.0 else 1.0
+        err = abs(mean - v) / v if T > float(os.environ.get('TUNE_MEAN_FROM', '1.0')) else 1.0
         total += T - float(os.environ.get('TUNE_SPEED_WEIGHT', '0.5')) * err * T
         detail.append({'speed': v, 'time': round(T, 3), 'mean_vx': round(mean, 3)})
     return total, detail

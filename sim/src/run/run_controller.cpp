@@ -108,6 +108,24 @@ const std::vector<RunField>& runFields() {
     {"stop_speed_gain", &RunParameters::stopSpeedGain, false},
     {"stop_final_speed", &RunParameters::stopFinalSpeed, false},
     {"stop_handover_time", &RunParameters::stopHandoverTime, false},
+    {"stop_capture_gain", &RunParameters::stopCaptureGain, false},
+    {"start_knee_kp", &RunParameters::startKneeKp, false},
+    {"start_knee_kd", &RunParameters::startKneeKd, false},
+    {"stop_knee_kp", &RunParameters::stopKneeKp, false},
+    {"stop_knee_kd", &RunParameters::stopKneeKd, false},
+    {"start_lean_time", &RunParameters::startLeanTime, false},
+    {"start_com_shift", &RunParameters::startComShift, false},
+    {"start_step_com_ahead", &RunParameters::startStepComAhead, false},
+    {"start_acceleration", &RunParameters::startAcceleration, false},
+    {"start_thrust_deg", &RunParameters::startThrust, true},
+    {"start_push_com_ahead", &RunParameters::startPushComAhead, false},
+    {"step_leg_length", &RunParameters::stepLegLength, false},
+    {"stop_max_reach", &RunParameters::stopMaxReach, false},
+    {"stop_body_pitch_deg", &RunParameters::stopBodyPitch, true},
+    {"stop_rise_time", &RunParameters::stopRiseTime, false},
+    {"stop_hip_kp", &RunParameters::stopHipKp, false},
+    {"stop_hip_kd", &RunParameters::stopHipKd, false},
+    {"stop_reach_com_behind", &RunParameters::stopReachComBehind, false},
     {"contact_force", &RunParameters::contactForce, false},
     {"liftoff_force", &RunParameters::liftoffForce, false},
     {"unload_force", &RunParameters::unloadForce, false},
@@ -217,7 +235,8 @@ void RunController::Filtered::step(double target, double t, double omega) {
 
 RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsystem& matter, RunSchedule schedule,
                              StandParameters standParameters)
-    : ActorController({"flight", "loading", "heel", "heel_toe", "toe", "unloading", "stand"}, kHeelToe),
+    : ActorController({"flight", "loading", "heel", "heel_toe", "toe", "unloading", "stand", "start"},
+                      actor.actor->startSpeed > 0 ? kHeelToe : kStart),
       actor_(actor),
       matter_(matter),
       schedule_(std::move(schedule)),
@@ -309,6 +328,14 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
   touchdownTime_ = -0.5 * stanceEstimate_;
   stanceWeight_[0] = {0, 0, 1, 1};
   stanceWeight_[1] = {0, 0, 0, 0};
+  standingStart_ = actor.actor->startSpeed <= 0;
+  if (standingStart_) {
+    // Standing start: the set phase is the stand behaviour's (command()); the runner's set
+    // points take over from the stand's commands at the first step (update()).
+    kneeRest_ = p_.kneeTouchdown;
+    stanceWeight_[1] = {0, 0, 1, 1};
+    touchdownTime_ = 0;
+  }
   if (actor.actor->path) {
     path_.emplace(actor.actor->path->waypoints);
     const athletics::Vec3& start = actor.actor->startPosition;
@@ -330,6 +357,8 @@ double RunController::desiredSpeed(double t) const {
     if (v == key.numbers.end() || key.time > t) continue;
     speed = SmoothTransition{key.time, key.ramp, speed, v->second}.value(t);
   }
+  if (standingStart_)  // from a stand: 0 until the first step, then a ramp up
+    speed = std::min(speed, firstStepTime_ < 0 ? 0.0 : schedule_.base.startAcceleration * (t - firstStepTime_));
   if (stopping_) speed = std::min(speed, std::max(0.0, stopFromSpeed_ - p_.stopDeceleration * (t - stopStart_)));
   return speed;
 }
@@ -357,11 +386,16 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
   if (handoverTime_ >= 0) return;
   const double speed = Vec2(com.velocity[0], com.velocity[1]).norm();
   const double loaded = 0.1 * actor_.mass * kGravity;
-  if (speed <= p_.stopHandoverSpeed && measureFoot(state, 0).force > loaded && measureFoot(state, 1).force > loaded) {
-    handoverTime_ = t;
-    stand_.takeOver(state);
-    machine_.transition(kStand, t);
-  }
+  // Both feet down, side by side (not a lunge: the walking steps close that first), slow.
+  const bool sideBySide = std::abs(ankleAheadOfCom(state, 0) - ankleAheadOfCom(state, 1)) < 0.2;
+  if (speed <= p_.stopHandoverSpeed && sideBySide && measureFoot(state, 0).force > loaded && measureFoot(state, 1).force > loaded)
+    handOverToStand(state);
+}
+
+void RunController::handOverToStand(const SimTK::State& state) {
+  handoverTime_ = state.getTime();
+  stand_.takeOver(state, p_.stopRiseTime);
+  machine_.transition(kStand, state.getTime());
 }
 
 double RunController::desiredHeading(double t) const {
@@ -420,6 +454,10 @@ double RunController::ankleAheadOfCom(const SimTK::State& state, int leg) const 
 }
 
 void RunController::command(const SimTK::State& state, std::vector<ServoCommand>& commands) const {
+  if (machine_.current() == kStart) {  // the standing start's set phase: the stand behaviour
+    stand_.command(state, commands);
+    return;
+  }
   runCommand(state, commands);
   if (handoverTime_ < 0) return;
   // Stopped: the stand controller's commands take over, blended in over stop_handover_time so
@@ -482,7 +520,10 @@ void RunController::runCommand(const SimTK::State& state, std::vector<ServoComma
       commands[dof].angle = (1 - w) * commands[dof].angle + w * angle;
       commands[dof].velocity = (1 - w) * commands[dof].velocity + w * velocity;
     };
-    blend(leg.hipPitch, q(leg.hipPitch) + (tilt[0] - (p_.bodyPitch - stancePitchOffset_)), u(leg.hipPitch) + rate[1]);
+    // The stop's walking steps brake: the ground force behind the COM pitches the body
+    // forward, so their pitch target leans back (stop_body_pitch).
+    const double pitchTarget = finalStep_ ? p_.stopBodyPitch : p_.bodyPitch - stancePitchOffset_;
+    blend(leg.hipPitch, q(leg.hipPitch) + (tilt[0] - pitchTarget), u(leg.hipPitch) + rate[1]);
     blend(leg.hipRoll, q(leg.hipRoll) + (tilt[1] - desiredRoll_.at(t)), u(leg.hipRoll) + rate[0]);
     blend(leg.hipYaw, q(leg.hipYaw) - wrapAngle(tilt[2]), u(leg.hipYaw) - rate[2]);
     // The swing hip's torque reacts on the pelvis too: the stance hip takes it over, so the
@@ -549,6 +590,8 @@ void RunController::computeTargets(const SimTK::State& state) {
     // Integral action on the speed error: equation 2's proportional term leaves a steady-state
     // error (each stance loses energy the foot placement does not know about).
     hh[0] += std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit);
+    // The stop's walking steps begin: the heel to the capture point (capturePlacement).
+    if (stopping_ && Vec2(velocity[0], velocity[1]).norm() < p_.stopFinalSpeed) hh[0] = capturePlacement(velocity[0], com.position[2]);
     hh[1] -= side[a] * p_.lateralOffset;
     const Vec3 ankleH(hh[0] + heelBehindAnkle_, hh[1], 0);
     const double L = p_.legLengthTouchdown;
@@ -559,22 +602,19 @@ void RunController::computeTargets(const SimTK::State& state) {
     // (placement_actual_attitude blends in the actual pitch: 1 puts the foot where equations
     // 2–3 ask in the world, as the paper's "projected onto the ground plane" reads.)
     const double placementPitch = (1 - p_.placementActualAttitude) * p_.bodyPitch + p_.placementActualAttitude * pelvisPitch;
-    const Rotation R_HPd(placementPitch, YAxis);
-    const Vec3 legP = ~R_HPd * Vec3(ankleH[0], ankleH[1], -z);  // hip to ankle, pelvis frame
-    const Vec3 d = legP / legP.norm();
-    const TwoLinkSolution ik = solveTwoLink(thigh_, shank_, legP.norm());
-    target_[A.hipPitch] = std::atan2(-d[0], -d[2]) - ik.upperOffset;
-    if (A.hipRoll >= 0) target_[A.hipRoll] = std::asin(std::clamp(d[1], -1.0, 1.0));
+    const LegPose pose = legInverseKinematics(ankleH - Vec3(0, 0, z), placementPitch);
+    target_[A.hipPitch] = pose.hipPitch;
+    if (A.hipRoll >= 0) target_[A.hipRoll] = pose.hipRoll;
     if (A.hipYaw >= 0) target_[A.hipYaw] = 0;
     // The knee unfolds to its touchdown angle only as the hip swings forward: extending it
     // while the thigh is still behind the body puts the foot on the ground behind the COM
     // (the toe stubs, the landing pitches the body forward).
     const double hipBehind = std::max(0.0, q(A.hipPitch) - target_[A.hipPitch]);
-    const double folded = std::max(ik.middleFlexion, p_.idleKnee);
-    double knee = ik.middleFlexion + p_.swingKneeHipCoupling * hipBehind;
+    const double folded = std::max(pose.knee, p_.idleKnee);
+    double knee = pose.knee + p_.swingKneeHipCoupling * hipBehind;
     // Keep the foot up until the predicted (ballistic) touchdown is near, then unfold.
     if (p_.swingUnfoldTime > 0)
-      knee = std::max(knee, ik.middleFlexion + (folded - ik.middleFlexion) * std::clamp(toTouchdown / p_.swingUnfoldTime - 1, 0.0, 1.0));
+      knee = std::max(knee, pose.knee + (folded - pose.knee) * std::clamp(toTouchdown / p_.swingUnfoldTime - 1, 0.0, 1.0));
     target_[A.knee] = std::min(folded, knee);
     if (stub_) target_[A.knee] = folded;  // retract the stubbed foot
     // The toes must not land with the heel: the foot pitched up by footPitchTouchdown.
@@ -590,6 +630,13 @@ void RunController::computeTargets(const SimTK::State& state) {
     setGains(A.hipRoll, p_.hipStanceKp, p_.hipStanceKd);
     setGains(A.hipYaw, p_.hipYawStanceKp, p_.hipYawStanceKd);
     setGains(A.knee, p_.kneeStanceKp, p_.kneeStanceKd);
+    // Walking steps: the knee holds the body rather than bouncing it.
+    if (firstStance()) setGains(A.knee, p_.startKneeKp, p_.startKneeKd);
+    if (finalStep_) setGains(A.knee, p_.stopKneeKp, p_.stopKneeKd);
+    if (finalStep_) {  // braking: the hip holds the trunk against the braking force's pitch
+      setGains(A.hipPitch, p_.stopHipKp, p_.stopHipKd);
+      setGains(A.hipRoll, p_.stopHipKp, p_.stopHipKd);
+    }
     if (st == kToe || st == kUnloading) {
       // Push-off: its strength regulated from the vertical-velocity error (stance to stance:
       // thrustScale_; within the stance: the current vz against the desired liftoff vz).
@@ -601,6 +648,7 @@ void RunController::computeTargets(const SimTK::State& state) {
       // also extends the knee towards knee_thrust (an extra, less regular, push).
       target_[A.knee] = (1 - p_.kneeThrustWeight) * kneeRest_ + p_.kneeThrustWeight * p_.kneeThrust;
       target_[A.ankle] = std::min(0.9, p_.ankleThrust * thrustScale_ + extra);
+      if (firstStance()) target_[A.ankle] = p_.startThrust;  // the first push from the stand
       if (p_.thrustEnergyCutoff > 0 && deficit <= 0) {  // enough energy for the flight: stop pushing
         target_[A.knee] = q(A.knee);
         target_[A.ankle] = q(A.ankle);
@@ -625,13 +673,56 @@ void RunController::computeTargets(const SimTK::State& state) {
   target_[I.ankle] = p_.idleAnkle;
   if (I.toe >= 0) target_[I.toe] = 0;
   setSwingGains(I);
-  // The last step of a stop: the idle leg comes down beside the stance leg (thigh vertical,
-  // knee nearly straight, foot flat) so both feet carry the body for the stand behaviour.
-  if (finalStep_ && st != kFlight) {
-    target_[I.hipPitch] = -pelvisPitch - 0.05;
-    target_[I.knee] = 0.1;
-    target_[I.ankle] = -(pelvisPitch + target_[I.hipPitch] + target_[I.knee]);
+  // Walking steps, with no flight between the stances: the standing start's first step and
+  // the stop's last ones. The idle leg swings through and comes down ahead (a longer leg than
+  // running's) while the stance foot is still down; its load swaps the legs' roles (update()).
+  // The start places it by equations 2–3 at the speed reached; the stop at the capture point
+  // (capturePlacement), which a stiff stance leg brakes to.
+  if (walkingStep() && st != kStart && st != kFlight) {
+    Vec2 hh = firstStance()  ? footPlacement(stanceEstimate_, Vec2(velocity[0], velocity[1]), Vec2(desiredSpeed(t), 0), 0, footLength_, p_.speedGain)
+              : closingStep_ ? Vec2(ankleAheadOfCom(state, a) - heelBehindAnkle_, 0)  // beside the stance foot
+                             : Vec2(capturePlacement(velocity[0], com.position[2]), 0);
+    hh[1] -= side[idle] * p_.lateralOffset;
+    const Vec3 ankleH(hh[0] + heelBehindAnkle_, hh[1], 0);
+    const double L = p_.stepLegLength;
+    const double z = std::sqrt(std::max(0.01 * L * L, L * L - ankleH[0] * ankleH[0] - ankleH[1] * ankleH[1]));
+    const LegPose pose = legInverseKinematics(ankleH - Vec3(0, 0, z), pelvisPitch);
+    target_[I.hipPitch] = pose.hipPitch;
+    if (I.hipRoll >= 0) target_[I.hipRoll] = pose.hipRoll;
+    // The foot stays up (knee folded) until it may come down: in the start once the left foot
+    // pushes (the body has fallen forward over it), in the stop once the thigh has swung
+    // nearly to its place (so the toe does not catch the ground on the way) and the body has
+    // come over the stance foot (stop_reach_com_behind: else the steps come too fast to brake).
+    if (firstStance()) {
+      const bool reach = st == kToe || st == kUnloading;
+      target_[I.knee] = reach ? pose.knee : std::max(pose.knee, p_.idleKnee);
+    } else {  // as in flight: the knee unfolds as the thigh swings forward to its place
+      const double hipBehind = std::max(0.0, q(I.hipPitch) - pose.hipPitch);
+      const bool reach = ankleAheadOfCom(state, a) < p_.stopReachComBehind;
+      target_[I.knee] = std::min(std::max(pose.knee, p_.idleKnee), pose.knee + p_.swingKneeHipCoupling * hipBehind + (reach ? 0.0 : 0.5));
+    }
+    target_[I.ankle] = p_.footPitchTouchdown - (pelvisPitch + target_[I.hipPitch] + target_[I.knee]);
   }
+  upperBodyTargets(state);
+}
+
+double RunController::capturePlacement(double forwardSpeed, double comHeight) const {
+  // The capture point of the linear inverted pendulum, v·√(h/g) ahead of the COM (Pratt et
+  // al. 2006): a stiff leg there brings the body to rest over the foot. Within a reach the
+  // friction can hold; a faster body takes more steps.
+  return std::min(p_.stopCaptureGain * forwardSpeed * std::sqrt(comHeight / kGravity), p_.stopMaxReach);
+}
+
+RunController::LegPose RunController::legInverseKinematics(const Vec3& hipToAnkle, double pitch) const {
+  const Vec3 legP = ~Rotation(pitch, YAxis) * hipToAnkle;  // pelvis frame
+  const Vec3 d = legP / legP.norm();
+  const TwoLinkSolution ik = solveTwoLink(thigh_, shank_, legP.norm());
+  return {std::atan2(-d[0], -d[2]) - ik.upperOffset, std::asin(std::clamp(d[1], -1.0, 1.0)), ik.middleFlexion};
+}
+
+void RunController::upperBodyTargets(const SimTK::State& state) {
+  const double side[2] = {1, -1};  // +y is the left
+  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
 
   // Arms (equation 6): each shoulder swings with the opposite hip; elbows with the shoulder.
   for (int s = 0; s < 2; ++s) {
@@ -691,7 +782,62 @@ void RunController::update(const SimTK::State& state) {
   const double sinceTouchdown = t - touchdownTime_;
   const double timeInState = machine_.timeInState(t);
   stub_ = false;
+  // Walking steps (the standing start's first, the stop's last): the idle foot's load, once it
+  // has been lifted, ends the stance (no flight between them); the legs swap roles.
+  bool stepLanded = false;
+  if (walkingStep() && machine_.current() != kStart && machine_.current() != kFlight) {
+    const double load = measureFoot(state, 1 - active_).force;
+    if (load < p_.liftoffForce) swingLifted_ = true;
+    // A real step forward, not the swinging toe brushing the ground behind the stance foot.
+    const bool ahead = ankleAheadOfCom(state, 1 - active_) > ankleAheadOfCom(state, active_);
+    if (swingLifted_ && load > p_.contactForce && (ahead || firstStance())) stepLanded = true;
+  }
+  if (stepLanded) {
+    stanceDurations_.push_back(t - touchdownTime_);
+    swingLifted_ = false;
+    active_ = 1 - active_;
+    touchdownTime_ = t;
+    comTouchdownHeight_ = comLiftoffHeight_ = com.position[2];
+    kneeRest_ = matter_.getMobilizedBody(actor_.dofs[legs_[active_].knee].body).getOneQ(state, actor_.dofs[legs_[active_].knee].coordinate);
+    alphaLo_[0] = angle_[legs_[1 - active_].hipPitch].at(t);
+    betaLo_[0] = angle_[legs_[active_].hipPitch].at(t);
+    machine_.transition(kLoading, t);
+    // A stop step that lands slow enough is followed by a closing step, the other foot beside
+    // it; once that is down the stand behaviour balances on both feet.
+    if (closingStep_) {
+      handOverToStand(state);
+      return;
+    }
+    if (finalStep_ && Vec2(com.velocity[0], com.velocity[1]).norm() <= p_.stopHandoverSpeed) closingStep_ = true;
+  }
   switch (machine_.current()) {
+    case kStart:
+      // The set phase: the stand behaviour balances the body while its COM target moves
+      // forward, so the body leans over the feet (the ankle strategy tips it). The first step,
+      // once the COM is far enough ahead of the ankles: the left leg pushes off (toe contact),
+      // the right becomes the idle leg and swings through. The set points start from the
+      // stand's commands, so no servo torque jumps.
+      stand_.setComShift(SmoothTransition{0, p_.startLeanTime, 0, p_.startComShift}.value(t));
+      stand_.update(state);
+      if (-0.5 * (ankleAheadOfCom(state, 0) + ankleAheadOfCom(state, 1)) >= p_.startStepComAhead) {
+        std::vector<ServoCommand> standing;
+        stand_.command(state, standing);
+        for (std::size_t i = 0; i < angle_.size(); ++i) {
+          angle_[i].reset(standing[i].angle, t);
+          angle_[i].rate = standing[i].velocity;
+          kp_[i].reset(standing[i].kp, t);
+          kd_[i].reset(standing[i].kd, t);
+        }
+        firstStepTime_ = t;
+        touchdownTime_ = t - 0.5 * stanceEstimate_;
+        comLiftoffHeight_ = com.position[2];
+        speedErrorIntegral_ = 0;
+        alphaLo_[0] = angle_[legs_[1].hipPitch].at(t);
+        betaLo_[0] = angle_[legs_[0].hipPitch].at(t);
+        kneeRest_ = matter_.getMobilizedBody(actor_.dofs[legs_[0].knee].body).getOneQ(state, actor_.dofs[legs_[0].knee].coordinate);
+        machine_.transition(kHeelToe, t);
+      }
+      break;
     case kFlight:
       // A load on the swing foot behind the COM is a stub, not a touchdown: the foot is
       // retracted (computeTargets) and the flight goes on.
@@ -699,7 +845,10 @@ void RunController::update(const SimTK::State& state) {
       if (foot.force > p_.contactForce && !stub_) {
         touchdownTime_ = t;
         comTouchdownHeight_ = com.position[2];
-        if (stopping_ && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.stopFinalSpeed) finalStep_ = true;
+        if (stopping_ && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.stopFinalSpeed) {
+          finalStep_ = true;  // from here on the stop walks
+          swingLifted_ = true;
+        }
         // The flight pitches the pelvis (the swing leg's reaction, which the idle leg's hip
         // range cannot fully mirror): integrate the pitch error found at touchdown into the
         // stance's attitude target, so the stance leaves the body pitched back by what the
@@ -731,6 +880,8 @@ void RunController::update(const SimTK::State& state) {
       if (machine_.current() == kHeel && foot.ball) machine_.transition(kHeelToe, t);
       // Never push while the foot is still ahead of the body: the push would brake the run
       // (the time fraction alone, with a stance estimate from a different step, can fire there).
+      else if (firstStance())  // the standing start's first stance: push once the body has fallen far enough forward
+        { if (ankleAheadOfCom(state, active_) <= -p_.startPushComAhead) machine_.transition(kToe, t); }
       else if ((sinceTouchdown >= p_.toeContactFraction * stanceEstimate_ || rebound) &&
                ankleAheadOfCom(state, active_) <= p_.thrustComAhead && !finalStep_)
         machine_.transition(kToe, t);
@@ -764,7 +915,7 @@ void RunController::update(const SimTK::State& state) {
 
   // Stance/swing law blend per leg.
   for (int s = 0; s < 2; ++s) {
-    const bool stance = s == active_ && machine_.current() != kFlight;
+    const bool stance = (s == active_ && machine_.current() != kFlight) || machine_.current() == kStart;
     const double goal = stance ? 1.0 : 0.0;
     if (stanceWeight_[s].to != goal) {
       const double now = stanceWeight_[s].value(t);

@@ -96,6 +96,24 @@ struct RunParameters {
   double stopFinalSpeed = 1.6;       // m/s: a touchdown slower than this is the last step (no push-off; the other foot comes down beside it)
   double stopHandoverSpeed = 1.0;    // m/s: with both feet loaded and the COM this slow, the stand controller takes over
   double stopHandoverTime = 0.3;     // s, the servo commands blend from the runner's to the stand's
+  double stopRiseTime = 1.0;         // s, the stand behaviour straightens the legs from the stop's crouch over this time
+  double stopCaptureGain = 1.0;      // the stop's walking steps put the heel this × the capture point offset v·√(h/g) ahead of the hip
+  double stopBodyPitch = -0.1;       // rad, the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
+  double stopHipKp = 20, stopHipKd = 3;  // per kg, their stance hip (the attitude servo)
+  double stopMaxReach = 0.35;        // m, but no further ahead (the friction must hold the braking leg)
+  double stopReachComBehind = 0.05;  // m: a stop step's idle foot comes down once the stance ankle is at most this far ahead of the COM
+  double stopKneeKp = 20, stopKneeKd = 1.5;     // per kg: the knee in the stop's walking steps (stiff: it holds the body, not a spring)
+  // Standing start (start.speed 0): both feet down, the ankles tip the body forward ("set");
+  // once the COM is start_step_com_ahead in front of the ankles the left leg pushes off and the
+  // right one swings through: the first step. The desired speed then ramps up from 0.
+  double startLeanTime = 0.6;        // s, the set phase moves the stand's COM target forward over this time
+  double startComShift = 0.1;        // m, by this much
+  double startStepComAhead = 0.08;   // m, COM ahead of the ankles that starts the first step
+  double startAcceleration = 2.0;    // m/s², the desired speed's ramp up from 0 after the first step
+  double startThrust = 0.3;          // rad, the first push-off's ankle plantarflexion set point
+  double stepLegLength = 0.88;       // m, hip to ankle at a walking step's touchdown (the start's first, the stop's last; longer than running's)
+  double startKneeKp = 20, startKneeKd = 1.5;   // per kg: the knee in the first (walking) stance
+  double startPushComAhead = 0.2;    // m: the first stance pushes (→ toe) once the COM is this far ahead of its ankle
   // Contact detection.
   double contactForce = 20;          // N, a foot carries load above this
   double liftoffForce = 10;          // N, below this the foot is unloaded
@@ -128,7 +146,7 @@ Vec2 footPlacement(double ts, const Vec2& velocity, const Vec2& desired, double 
 
 class RunController : public ActorController {
  public:
-  enum State { kFlight, kLoading, kHeel, kHeelToe, kToe, kUnloading, kStand };
+  enum State { kFlight, kLoading, kHeel, kHeelToe, kToe, kUnloading, kStand, kStart };
 
   RunController(const ActorModel& actor, const SimTK::SimbodyMatterSubsystem& matter, RunSchedule schedule,
                 StandParameters standParameters);
@@ -155,13 +173,22 @@ class RunController : public ActorController {
   struct Foot { double force = 0; bool heel = false, ball = false, any = false; };
 
   Foot measureFoot(const SimTK::State& state, int leg) const;
+  // Set points that put a leg's ankle at hipToAnkle (m, heading frame) from its hip, for the
+  // pelvis pitched by `pitch` (rad): two-link inverse kinematics.
+  struct LegPose { double hipPitch, hipRoll, knee; };
+  LegPose legInverseKinematics(const SimTK::Vec3& hipToAnkle, double pitch) const;
   void runCommand(const SimTK::State& state, std::vector<ServoCommand>& commands) const;  // the runner's own
   double ankleAheadOfCom(const SimTK::State& state, int leg) const;  // m, along the desired heading
+  bool firstStance() const { return standingStart_ && stanceDurations_.empty(); }  // the standing start's first (left) stance
+  bool walkingStep() const { return firstStance() || finalStep_; }  // a stance whose idle foot comes down before it ends
+  double capturePlacement(double forwardSpeed, double comHeight) const;  // m, the stop's heel ahead of the hip
   void computeTargets(const SimTK::State& state);
+  void upperBodyTargets(const SimTK::State& state);  // computeTargets(): arms (equation 6), trunk, head
   double desiredSpeed(double t) const;
   double desiredHeading(double t) const;
   void followPath(const SimTK::State& state);  // update(): the heading and lean from the path
   void checkStop(const SimTK::State& state, const CenterOfMass& com);  // update(): start stopping, hand over to stand
+  void handOverToStand(const SimTK::State& state);
 
   const ActorModel& actor_;
   const SimTK::SimbodyMatterSubsystem& matter_;
@@ -188,8 +215,12 @@ class RunController : public ActorController {
   double vzLiftoff_ = 0;              // m/s, at the last liftoff
   double comLiftoffHeight_ = -1;      // m, COM height at the last liftoff (< 0: not yet)
   StandController stand_;             // takes over at the end of a stop
+  bool standingStart_ = false;        // start.speed 0: the set phase (kStart) comes first
+  double firstStepTime_ = -1;
+  bool swingLifted_ = false;          // a walking step's idle foot has left the ground         // s, the standing start's first push-off (< 0: not yet)
   bool stopping_ = false;
-  bool finalStep_ = false;            // the stop's last stance: no push-off, the idle foot comes down
+  bool closingStep_ = false;          // the stop's last step: the idle foot comes down beside the stance foot
+  bool finalStep_ = false;            // the stop walks: no push-off, each idle foot comes down ahead (capturePlacement)
   double stopStart_ = 0, stopFromSpeed_ = 0;  // s, m/s
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)
   std::optional<GroundPath> path_;   // the shot's path, if any

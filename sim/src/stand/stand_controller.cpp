@@ -197,7 +197,7 @@ StandController::Balance StandController::measureBalance(const SimTK::State& sta
   SupportPolygon support = supportPolygon(matter_, actor_, state, actor_.footSegments, kContactTolerance);
   if (support.empty()) support = supportPolygon(matter_, actor_, state, actor_.footSegments, Infinity);
   const Vec3 target = Vec3(support.centroid[0], support.centroid[1], 0) +
-                      ~headingFromWorld_ * Vec3(parameters_.comTargetForward, 0, 0);
+                      ~headingFromWorld_ * Vec3(parameters_.comTargetForward + comShift_, 0, 0);
   const Vec3 errorH = headingFromWorld_ * (com.position - target);
   const Vec3 velocityH = headingFromWorld_ * com.velocity;
   const double timeConstant = std::sqrt(comHeight_ / kGravity);  // capture point (linear inverted pendulum)
@@ -214,7 +214,7 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   const std::size_t n = actor_.dofs.size();
   commands.resize(n);
   for (std::size_t i = 0; i < n; ++i)
-    commands[i] = {neutral_[i], 0, actor_.dofs[i].description->kp, actor_.dofs[i].description->kd};
+    commands[i] = {legNeutral(i, state.getTime()), 0, actor_.dofs[i].description->kp, actor_.dofs[i].description->kd};
   upperBodyPose(state.getTime(), commands);
   if (state.getSystemStage() < Stage::Velocity) return;  // initial pose only
 
@@ -260,14 +260,14 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
     const Vec2 ankleOffset = parameters_.ankleComGain * balance.error + parameters_.ankleComVelocityGain * balance.velocity +
                              parameters_.ankleComIntegralGain * comErrorIntegral_;
     if (leg.anklePitch >= 0) {
-      commands[leg.anklePitch].angle = neutral_[leg.anklePitch] + ankleOffset[0] + feedForwardLean(state.getTime());
+      commands[leg.anklePitch].angle = legNeutral(leg.anklePitch, state.getTime()) + ankleOffset[0] + feedForwardLean(state.getTime());
       stance(leg.anklePitch, "ankle");
       // Plantarflexion (positive) pushes the COP towards the ball of the foot.
       commands[leg.anklePitch].maxTorque = parameters_.copMargin * load * footToe_;
       commands[leg.anklePitch].minTorque = -parameters_.copMargin * load * footHeel_;
     }
     if (leg.ankleRoll >= 0) {
-      commands[leg.ankleRoll].angle = neutral_[leg.ankleRoll] - ankleOffset[1];
+      commands[leg.ankleRoll].angle = legNeutral(leg.ankleRoll, state.getTime()) - ankleOffset[1];
       stance(leg.ankleRoll, "ankle");
     }
     // Stance hips servo the pelvis's world orientation (pitch and roll), as the paper's
@@ -281,7 +281,7 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
     // narrow, so the hips keep their own stiffness against sideways sway of the legs and add
     // the pelvis's world roll and the lateral COM error on top.
     if (leg.hipRoll >= 0) {
-      commands[leg.hipRoll].angle = neutral_[leg.hipRoll] + pelvisTilt[1] + ankleOffset[1];
+      commands[leg.hipRoll].angle = legNeutral(leg.hipRoll, state.getTime()) + pelvisTilt[1] + ankleOffset[1];
       commands[leg.hipRoll].velocity = pelvisRate[0];
       stance(leg.hipRoll, "hip");
     }
@@ -291,7 +291,21 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   }
 }
 
-void StandController::takeOver(const SimTK::State& state) {
+double StandController::legNeutral(int dof, double time) const {
+  if (riseFrom_.empty() || !isLegDof_[dof]) return neutral_[dof];
+  const double w = SmoothTransition{riseStart_, riseTime_, 0, 1}.value(time);
+  return (1 - w) * riseFrom_[dof] + w * neutral_[dof];
+}
+
+void StandController::takeOver(const SimTK::State& state, double riseTime) {
+  // The legs' set points start from the pose they arrive in (a runner's stop ends crouched)
+  // and rise to the standing pose over riseTime: straightening the knees at once would throw
+  // the body up off its feet.
+  riseFrom_.assign(actor_.dofs.size(), 0);
+  for (std::size_t i = 0; i < actor_.dofs.size(); ++i)
+    riseFrom_[i] = matter_.getMobilizedBody(actor_.dofs[i].body).getOneQ(state, actor_.dofs[i].coordinate);
+  riseStart_ = state.getTime();
+  riseTime_ = riseTime;
   const Mat33& R = actor_.bodies[0].getBodyRotation(state).asMat33();
   const double yaw = std::atan2(R(1, 0), R(0, 0));  // of the pelvis's forward (x) axis
   headingFromWorld_ = Rotation(-yaw, ZAxis);

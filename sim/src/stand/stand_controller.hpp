@@ -44,7 +44,11 @@ class StandController : public ActorController {
   void update(const SimTK::State& state) override;
   // Takes over an athlete that arrives in motion from another behaviour (the runner's stop):
   // balance about the heading the pelvis has now, from a fresh start of the feedback.
-  void takeOver(const SimTK::State& state);
+  // Its legs rise from their pose at the take-over to the standing pose over riseTime (s).
+  void takeOver(const SimTK::State& state, double riseTime = 0);
+  // Moves the COM target forward (m, heading frame) from its place over the feet: the runner's
+  // standing start leans the body this way before its first step.
+  void setComShift(double forward) { comShift_ = forward; }
 
  private:
   enum State { kBalance, kGesture, kRecover };
@@ -78,6 +82,10 @@ class StandController : public ActorController {
   bool poseShiftsReady_ = false;
   std::vector<double> neutral_;                // [dof] rad
   double comHeight_ = 1;                       // m, for the capture point
+  double comShift_ = 0;                        // m, forward: setComShift
+  std::vector<double> riseFrom_;               // [dof] rad, the pose at takeOver (empty: none)
+  double riseStart_ = 0, riseTime_ = 0;        // s
+  double legNeutral(int dof, double time) const;  // a leg DOF's standing angle, rising after takeOver
   double calmSince_ = 0;
   SimTK::Vec2 comErrorIntegral_{0, 0};         // m·s
   double lastUpdate_ = 0;
