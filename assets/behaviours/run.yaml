@@ -89,6 +89,7 @@ run:
   stop_hip_kd: 3.0
   stop_max_reach: 0.35           # m, but no further (the friction must hold the braking leg)
   stop_reach_com_behind: 0.05    # m: a stop step's idle foot comes down once the stance ankle is at most this far ahead of the COM
+  step_lateral_capture: 0.0      # x the sideways capture point offset vy sqrt(h/g) added to a walking step's placement
   step_leg_length: 0.86657          # m, hip to ankle at a walking step's touchdown (the start's first, the stop's)
   stop_knee_kp: 20.0             # the knee in the stop's walking steps: stiff, it holds the body
   stop_knee_kd: 1.5
@@ -96,6 +97,7 @@ run:
   # leg pushes off and the right swings through; the desired speed ramps up from 0
   start_lean_time: 0.67345           # s: the set phase moves the stand behaviour's COM target forward over this time
   start_com_shift: 0.09429           # m: by this much
+  start_com_lateral: 0.0         # m: and this much towards the left (first stance) foot
   start_step_com_ahead: 0.06218     # m: COM this far ahead of the ankles starts the first step
   start_acceleration: 1.74687        # m/s^2: the desired speed's ramp up from 0 after the first step
   start_thrust_deg: 9.70416            # the first push-off's ankle plantarflexion set point

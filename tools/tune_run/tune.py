@@ -33,7 +33,7 @@ SPACE = {
     'placement_actual_attitude': ('add', 0.25), 'touchdown_pitch_gain': ('add', 0.1), 'thrust_com_ahead': ('add', 0.05),
     'knee_thrust_weight': ('add', 0.25), 'speed_integral_gain': ('add', 0.1), 'speed_integral_limit': ('add', 0.04),
     # session 3: the standing start
-    'start_lean_time': ('add', 0.15), 'start_com_shift': ('add', 0.03), 'start_step_com_ahead': ('add', 0.03),
+    'start_lean_time': ('add', 0.15), 'start_com_shift': ('add', 0.03), 'start_com_lateral': ('add', 0.02), 'step_lateral_capture': ('add', 0.3), 'start_step_com_ahead': ('add', 0.03),
     'start_thrust_deg': ('add', 5), 'start_push_com_ahead': ('add', 0.05), 'step_leg_length': ('add', 0.02),
     'start_knee_kp': ('mul', 0.3), 'stop_knee_kp': ('mul', 0.3), 'stop_capture_gain': ('add', 0.15), 'start_acceleration': ('add', 0.3), 'stop_max_reach': ('add', 0.05), 'stop_reach_com_behind': ('add', 0.04),
     'stop_final_speed': ('add', 0.3), 'stop_deceleration': ('add', 0.3), 'stop_speed_gain': ('add', 0.03), 'stop_handover_speed': ('add', 0.2), 'stop_knee_kd': ('mul', 0.3), 'stop_body_pitch_deg': ('add', 4), 'stop_hip_kp': ('mul', 0.3), 'stop_hip_kd': ('mul', 0.3), 'stop_handover_time': ('add', 0.2), 'stop_rise_time': ('add', 0.3),
@@ -100,6 +100,8 @@ sim:
   accuracy: 1.0e-3
 """
 
+last_sideways = 0.0
+
 def trial(exe, tmp, text, speed, seconds):
     root = make_root(tmp, text)
     shot = os.path.join(tmp, 'shot.yaml')
@@ -121,6 +123,9 @@ def trial(exe, tmp, text, speed, seconds):
     csvtext = subprocess.run([exe, 'inspect', out, '--csv', 'actors/man/com_velocity', 'actors/man/state'], capture_output=True, text=True).stdout
     rows = list(csv.reader(io.StringIO(csvtext)))[1:]
     t = [float(r[0]) for r in rows]; vx = [float(r[1]) for r in rows]
+    sideways = [abs(float(r[2])) for r in rows if float(r[0]) >= 1.0]
+    global last_sideways  # mean |vy| after 1 s, for TUNE_LATERAL_WEIGHT
+    last_sideways = sum(sideways) / len(sideways) if sideways else 0.0
     T = t[-1] if t else 0.0
     if os.environ.get('TUNE_STOP'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
         late = [abs(v) for tt, v in zip(t, vx) if tt >= T - 2.0]
@@ -141,7 +146,8 @@ def score(exe, tmp, text, speeds, seconds):
         T, mean = trial(exe, tmp, text, v, seconds)
         err = abs(mean - v) / v if T > float(os.environ.get('TUNE_MEAN_FROM', '1.0')) else 1.0
         total += T - float(os.environ.get('TUNE_SPEED_WEIGHT', '0.5')) * err * T
-        detail.append({'speed': v, 'time': round(T, 3), 'mean_vx': round(mean, 3)})
+        total -= float(os.environ.get('TUNE_LATERAL_WEIGHT', '0')) * last_sideways * T  # m/s sideways: drift
+        detail.append({'speed': v, 'time': round(T, 3), 'mean_vx': round(mean, 3), 'mean_abs_vy': round(last_sideways, 3)})
     return total, detail
 
 def main():

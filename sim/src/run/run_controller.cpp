@@ -115,11 +115,13 @@ const std::vector<RunField>& runFields() {
     {"stop_knee_kd", &RunParameters::stopKneeKd, false},
     {"start_lean_time", &RunParameters::startLeanTime, false},
     {"start_com_shift", &RunParameters::startComShift, false},
+    {"start_com_lateral", &RunParameters::startComLateral, false},
     {"start_step_com_ahead", &RunParameters::startStepComAhead, false},
     {"start_acceleration", &RunParameters::startAcceleration, false},
     {"start_thrust_deg", &RunParameters::startThrust, true},
     {"start_push_com_ahead", &RunParameters::startPushComAhead, false},
     {"step_leg_length", &RunParameters::stepLegLength, false},
+    {"step_lateral_capture", &RunParameters::stepLateralCapture, false},
     {"stop_max_reach", &RunParameters::stopMaxReach, false},
     {"stop_body_pitch_deg", &RunParameters::stopBodyPitch, true},
     {"stop_rise_time", &RunParameters::stopRiseTime, false},
@@ -505,7 +507,8 @@ void RunController::runCommand(const SimTK::State& state, std::vector<ServoComma
   // torque is what tilts the ground reaction, so damping the body's L, not just the pelvis's
   // spin, is what leaves the next flight without a pitch the flight cannot undo.
   Vec3 rate = headingFromWorld * pelvis.getBodyAngularVelocity(state);
-  if (p_.stanceMomentumGain > 0) {
+  // (Only a leg in stance uses it: in flight the whole-body sum is skipped.)
+  if (p_.stanceMomentumGain > 0 && (stanceWeight_[0].value(t) > 0 || stanceWeight_[1].value(t) > 0)) {
     const Vec3 average = headingFromWorld * actorAverageAngularVelocity(matter_, actor_, state);
     for (int k = 0; k < 2; ++k) rate[k] = (1 - p_.stanceMomentumGain) * rate[k] + p_.stanceMomentumGain * average[k];
   }
@@ -682,7 +685,8 @@ void RunController::computeTargets(const SimTK::State& state) {
     Vec2 hh = firstStance()  ? footPlacement(stanceEstimate_, Vec2(velocity[0], velocity[1]), Vec2(desiredSpeed(t), 0), 0, footLength_, p_.speedGain)
               : closingStep_ ? Vec2(ankleAheadOfCom(state, a) - heelBehindAnkle_, 0)  // beside the stance foot
                              : Vec2(capturePlacement(velocity[0], com.position[2]), 0);
-    hh[1] -= side[idle] * p_.lateralOffset;
+    // Sideways, a walking step also steps towards the capture point of the sideways fall.
+    hh[1] += p_.stepLateralCapture * velocity[1] * std::sqrt(com.position[2] / kGravity) - side[idle] * p_.lateralOffset;
     const Vec3 ankleH(hh[0] + heelBehindAnkle_, hh[1], 0);
     const double L = p_.stepLegLength;
     const double z = std::sqrt(std::max(0.01 * L * L, L * L - ankleH[0] * ankleH[0] - ankleH[1] * ankleH[1]));
@@ -813,11 +817,15 @@ void RunController::update(const SimTK::State& state) {
   switch (machine_.current()) {
     case kStart:
       // The set phase: the stand behaviour balances the body while its COM target moves
-      // forward, so the body leans over the feet (the ankle strategy tips it). The first step,
+      // forward and over the left foot (the weight shift of human gait initiation: without it
+      // the body falls sideways towards the swinging leg), so the body leans over the feet. The first step,
       // once the COM is far enough ahead of the ankles: the left leg pushes off (toe contact),
       // the right becomes the idle leg and swings through. The set points start from the
       // stand's commands, so no servo torque jumps.
-      stand_.setComShift(SmoothTransition{0, p_.startLeanTime, 0, p_.startComShift}.value(t));
+      {
+        const double w = SmoothTransition{0, p_.startLeanTime, 0, 1}.value(t);
+        stand_.setComShift(Vec2(w * p_.startComShift, w * p_.startComLateral));  // forward, and over the left foot
+      }
       stand_.update(state);
       if (-0.5 * (ankleAheadOfCom(state, 0) + ankleAheadOfCom(state, 1)) >= p_.startStepComAhead) {
         std::vector<ServoCommand> standing;

@@ -108,9 +108,11 @@ struct RunParameters {
   // right one swings through: the first step. The desired speed then ramps up from 0.
   double startLeanTime = 0.6;        // s, the set phase moves the stand's COM target forward over this time
   double startComShift = 0.1;        // m, by this much
+  double startComLateral = 0.0;      // m, and this much towards the left (first stance) foot
   double startStepComAhead = 0.08;   // m, COM ahead of the ankles that starts the first step
   double startAcceleration = 2.0;    // m/s², the desired speed's ramp up from 0 after the first step
   double startThrust = 0.3;          // rad, the first push-off's ankle plantarflexion set point
+  double stepLateralCapture = 0;     // × the sideways capture point offset vy·√(h/g) added to a walking step's placement
   double stepLegLength = 0.88;       // m, hip to ankle at a walking step's touchdown (the start's first, the stop's last; longer than running's)
   double startKneeKp = 20, startKneeKd = 1.5;   // per kg: the knee in the first (walking) stance
   double startPushComAhead = 0.2;    // m: the first stance pushes (→ toe) once the COM is this far ahead of its ankle

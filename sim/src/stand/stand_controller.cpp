@@ -197,7 +197,7 @@ StandController::Balance StandController::measureBalance(const SimTK::State& sta
   SupportPolygon support = supportPolygon(matter_, actor_, state, actor_.footSegments, kContactTolerance);
   if (support.empty()) support = supportPolygon(matter_, actor_, state, actor_.footSegments, Infinity);
   const Vec3 target = Vec3(support.centroid[0], support.centroid[1], 0) +
-                      ~headingFromWorld_ * Vec3(parameters_.comTargetForward + comShift_, 0, 0);
+                      ~headingFromWorld_ * Vec3(parameters_.comTargetForward + comShift_[0], comShift_[1], 0);
   const Vec3 errorH = headingFromWorld_ * (com.position - target);
   const Vec3 velocityH = headingFromWorld_ * com.velocity;
   const double timeConstant = std::sqrt(comHeight_ / kGravity);  // capture point (linear inverted pendulum)

@@ -46,9 +46,9 @@ class StandController : public ActorController {
   // balance about the heading the pelvis has now, from a fresh start of the feedback.
   // Its legs rise from their pose at the take-over to the standing pose over riseTime (s).
   void takeOver(const SimTK::State& state, double riseTime = 0);
-  // Moves the COM target forward (m, heading frame) from its place over the feet: the runner's
-  // standing start leans the body this way before its first step.
-  void setComShift(double forward) { comShift_ = forward; }
+  // Moves the COM target (m, heading frame: forward, left) from its place over the feet: the
+  // runner's standing start leans the body forward and over its first stance foot.
+  void setComShift(const SimTK::Vec2& shift) { comShift_ = shift; }
 
  private:
   enum State { kBalance, kGesture, kRecover };
@@ -82,7 +82,7 @@ class StandController : public ActorController {
   bool poseShiftsReady_ = false;
   std::vector<double> neutral_;                // [dof] rad
   double comHeight_ = 1;                       // m, for the capture point
-  double comShift_ = 0;                        // m, forward: setComShift
+  SimTK::Vec2 comShift_{0, 0};                 // m, forward and left: setComShift
   std::vector<double> riseFrom_;               // [dof] rad, the pose at takeOver (empty: none)
   double riseStart_ = 0, riseTime_ = 0;        // s
   double legNeutral(int dof, double time) const;  // a leg DOF's standing angle, rising after takeOver
