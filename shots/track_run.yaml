@@ -1,12 +1,14 @@
-# The man runs in lane 1 of a 400 m track at 4 m/s: the last 22 m of the home straight and into
-# the first curve (radius 37.1 m, turning left), followed by a tracking camera. Schema:
-# shots/README.md; the runner and its limits: docs/running.md; the track: docs/props.md.
+# The man starts from a stand in lane 1 of a 400 m track, accelerates to 4 m/s along the last
+# 22 m of the home straight and runs into the first curve (radius 37.1 m, turning left),
+# followed by a tracking camera. Schema: shots/README.md; the runner and its limits:
+# docs/running.md; the track: docs/props.md.
 #
 # Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
-# - it starts already running (start.speed, the paper's "estimated initial conditions"):
-#   starting from a standing pose is not implemented;
-# - it wanders up to ~0.7 m across the lane in the curve (path following, docs/running.md);
-# - it does not stop: stopping into a stand is not implemented (stop_at_end: false).
+# - it does not stop: the stop into a stand does not work yet (docs/running.md, "Round 5"),
+#   so the path has stop_at_end: false and the shot ends running;
+# - it ends 10 s in, about 7 m into the curve: the 4 m/s constants hold a path for 10–15 s
+#   (run longer, this run falls at 11.4 s in the curve);
+# - it wanders up to ~0.4 m across the lane line.
 # World frame: Z up, ground z = 0, metres, seconds; angles in degrees.
 
 shot: track_run
@@ -30,7 +32,7 @@ actors:
     behaviour: run
     start:
       position: [62, -0.6]   # m: 0.6 m out from the kerb, 22.4 m before the curve
-      speed: 4.0             # m/s, already running
+      speed: 0               # from a standing pose: leans, steps off, accelerates (run.yaml start_*)
     allow_fall: false
     path:                    # lane 1: along the straight, then the curve about (84.39, 36.5)
       points: [[62, -0.6], [121.49, -0.6], [121.49, 60]]

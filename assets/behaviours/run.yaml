@@ -3,7 +3,10 @@
 # angles in degrees; sign conventions of docs/models.md. How these were tuned: docs/running.md
 # ("Round 4"): tools/tune_run/cmaes.py (separable CMA-ES, run b: 3/4/5 m/s for 5 s; log and best
 # file tools/tune_run/results/s2_cmaes_b_*), then speed_integral_gain 0.1 by hand. Values outside
-# a key's nominal range are what the search chose (see each comment).
+# a key's nominal range are what the search chose (see each comment). The standing start's
+# constants (start_*, step_*) and the by_speed 1.5 m/s set: cmaes.py runs s3_start_a/b on a
+# standing-start trial (docs/running.md "Round 5"); the stop's (stop_*): run s3_stop_e's best
+# (the stop still falls, docs/running.md "Stop, round 5").
 run:
   # Foot placement at touchdown (equations 2-3)
   speed_integral_gain: 0.1         # 1/s: hip-to-heel offset per m of accumulated speed error (integral; not in the paper)
@@ -29,7 +32,7 @@ run:
   hip_stance_kp: 13.6889            # stance hip: body attitude servo
   hip_stance_kd: 5.87288             # tune.py
   stance_momentum_gain: 1.04903        # 0-1 (nominal): stance hip damps this share of the whole body's pitch/roll rate (I^-1 L) instead of the pelvis's
-  swing_torque_compensation: -0.391409   # share of the swing hip's reaction on the pelvis the stance hip cancels (SIMBICON: 1); < 0 (the search's choice): it adds that share
+  swing_torque_compensation: -0.391409   # share of the swing hip's reaction on the pelvis the stance hip cancels (SIMBICON: 1); the search chose < 0, which the controller applies as 0 (off)
   hip_yaw_stance_kp: 4.0
   hip_yaw_stance_kd: 0.3
   ankle_stance_kp: 6.0           # heel / heel-and-toe: compliant, foot towards flat
@@ -77,33 +80,37 @@ run:
   waist_pitch_deg: 3
   trunk_kp_scale: 1.0
   # Stop (a stop key, or the end of a path with stop_at_end): slow down, then hand over to stand
-  stop_deceleration: 1.0         # m/s^2, the desired speed ramps down to 0 at this rate
-  stop_speed_gain: 0.047         # s: equation 2's k while stopping (each step brakes harder)
-  stop_final_speed: 2.0          # m/s: a slower touchdown is the last step (no push-off; the other foot comes down beside it)
-  stop_handover_speed: 0.4       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over
+  stop_deceleration: 0.87921         # m/s^2, the desired speed ramps down to 0 at this rate
+  stop_speed_gain: 0.04205         # s: equation 2's k while stopping (each step brakes harder)
+  stop_final_speed: 0.71063          # m/s: a slower touchdown is the last step (no push-off; the other foot comes down beside it)
+  stop_handover_speed: 0.46978       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over
   stop_handover_time: 0.3        # s, servo commands blend from the runner's to the stand's
-  stop_rise_time: 1.0            # s: the stand behaviour straightens the legs from the stop's crouch over this time
-  stop_capture_gain: 1.0         # the stop's walking steps put the heel this x the capture point offset v sqrt(h/g) ahead of the hip
-  stop_body_pitch_deg: -6        # the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
-  stop_hip_kp: 20.0              # their stance hip (attitude servo)
-  stop_hip_kd: 3.0
-  stop_max_reach: 0.35           # m, but no further (the friction must hold the braking leg)
-  stop_reach_com_behind: 0.05    # m: a stop step's idle foot comes down once the stance ankle is at most this far ahead of the COM
-  step_lateral_capture: 0.0      # x the sideways capture point offset vy sqrt(h/g) added to a walking step's placement
+  stop_jump: 0                   # 1: the stop ends in a two-footed landing at the capture point (a jump stop) instead of walking steps
+  stop_rise_time: 0.93937            # s: the stand behaviour straightens the legs from the stop's crouch over this time
+  stop_capture_gain: 0.84929         # the stop's walking steps put the heel this x the capture point offset v sqrt(h/g) ahead of the hip
+  stop_body_pitch_deg: -8.16507        # the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
+  stop_hip_kp: 18.9493              # their stance hip (attitude servo)
+  stop_hip_kd: 2.94637
+  stop_swing_compensation: -0.0393   # 0-1: their stance hip takes this share of the swing hip's reaction on the pelvis
+  stop_waist_pitch_deg: -1.09934        # their waist pitch (< 0: the upper trunk leans back)
+  stop_swing_gain_scale: 0.74989     # x the swing gains of their idle leg (its hip's reaction pitches the trunk forward)
+  stop_max_reach: 0.36891           # m, but no further (the friction must hold the braking leg)
+  stop_reach_com_behind: 0.07458    # m: a stop step's idle foot comes down once the stance ankle is at most this far ahead of the COM
+  step_lateral_capture: 0.97891      # x the sideways capture point offset vy sqrt(h/g) added to a walking step's placement
   step_leg_length: 0.86657          # m, hip to ankle at a walking step's touchdown (the start's first, the stop's)
-  stop_knee_kp: 20.0             # the knee in the stop's walking steps: stiff, it holds the body
-  stop_knee_kd: 1.5
+  stop_knee_kp: 23.9192             # the knee in the stop's walking steps: stiff, it holds the body
+  stop_knee_kd: 0.79042
   # Standing start (start.speed 0): the stand behaviour leans the body forward, then the left
   # leg pushes off and the right swings through; the desired speed ramps up from 0
-  start_lean_time: 0.67345           # s: the set phase moves the stand behaviour's COM target forward over this time
-  start_com_shift: 0.09429           # m: by this much
-  start_com_lateral: 0.0         # m: and this much towards the left (first stance) foot
-  start_step_com_ahead: 0.06218     # m: COM this far ahead of the ankles starts the first step
-  start_acceleration: 1.74687        # m/s^2: the desired speed's ramp up from 0 after the first step
-  start_thrust_deg: 9.70416            # the first push-off's ankle plantarflexion set point
-  start_knee_kp: 21.1758            # the knee in the first (walking) stance: stiff
+  start_lean_time: 0.83805           # s: the set phase moves the stand behaviour's COM target forward over this time
+  start_com_shift: 0.04575           # m: by this much
+  start_com_lateral: 0.0433         # m: and this much towards the left (first stance) foot
+  start_step_com_ahead: 0.07654     # m: COM this far ahead of the ankles starts the first step
+  start_acceleration: 1.76938        # m/s^2: the desired speed's ramp up from 0 after the first step
+  start_thrust_deg: 13.2341            # the first push-off's ankle plantarflexion set point
+  start_knee_kp: 26.6317            # the knee in the first (walking) stance: stiff
   start_knee_kd: 1.5
-  start_push_com_ahead: 0.2559      # m: the first stance pushes once the COM is this far ahead of its ankle (behind it, the push brakes)
+  start_push_com_ahead: 0.28051      # m: the first stance pushes once the COM is this far ahead of its ankle (behind it, the push brakes)
   # Set points (equation 7 trajectories) and contact detection
   set_point_bandwidth: 60        # rad/s, critically damped set-point follower
   gain_blend_time: 0.03          # s
@@ -117,17 +124,17 @@ run:
 # speed weight 3, from run e4's best; log tools/tune_run/results/s2_cmaes_f4_*), generation 1.
 by_speed:
   - speed: 1.5                 # jogging: the standing start's acceleration and the stop's last steps
-    leg_length_touchdown: 0.8445
+    leg_length_touchdown: 0.8453
     stance_duration_initial: 0.12919
     liftoff_vz: 0.72798
-    idle_knee_deg: 56.3788
+    idle_knee_deg: 60.8352
     swing_unfold_time: 0.07811
-    hip_stance_kp: 17.9991
-    hip_stance_kd: 4.52027
+    hip_stance_kp: 15.8717
+    hip_stance_kd: 5.34907
     knee_stance_kp: 9.78126
     ankle_thrust_deg: 32.5723
-    body_pitch_deg: 11.7533
-    speed_gain: 0.04094
+    body_pitch_deg: 14.5825
+    speed_gain: 0.04203
   - speed: 2.5                 # the base set, as tuned for 2.5-3 m/s
   - speed: 3.0                 # the base set
   - speed: 4.0

@@ -89,6 +89,35 @@ TEST(RunAcceptance, StartFromStandingRunThirtyMetresStopAndStand) {
   }
 }
 
+// From a standing pose into a run at 3 and at 4 m/s along a straight path: 20 s without a fall,
+// mean forward speed over the last 10 s within 3 % of the request, within 0.5 m of the path.
+class StandingStart : public ::testing::TestWithParam<double> {};
+
+TEST_P(StandingStart, TwentySecondsFromAStandWithinThreePercent) {
+  const double v = GetParam();
+  const Shot shot = run_testing::runShot("standing_start_" + std::to_string(static_cast<int>(10 * v)), 20.0,
+                                         "    start: {speed: 0}\n"
+                                         "    path: {points: [[0, 0], [200, 0]], stop_at_end: false}\n"
+                                         "    choreography:\n      - {time: 0, speed: " + std::to_string(v) + ", ramp: 0}\n");
+  bool fell = false;
+  const SimRecording run = runOrReport(shot, fell);
+  double sum = 0, worst = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < run.time.size(); ++i) {
+    const double* com = &run.actors.at(0).com[3 * i];
+    if (run.time[i] >= 10.0) sum += run.actors.at(0).comVelocity[3 * i], ++n;
+    worst = std::max(worst, std::abs(com[1]));
+  }
+  std::printf("[ standing ] %.1f m/s requested: mean %.3f m/s over the last 10 s, worst lateral error %.2f m\n", v,
+              n ? sum / n : 0.0, worst);
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR(sum / n, v, 0.03 * v);
+  EXPECT_LT(worst, 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Speeds, StandingStart, ::testing::Values(3.0, 4.0),
+                         [](const auto& info) { return "at_" + std::to_string(static_cast<int>(10 * info.param)) + "_dm_per_s"; });
+
 // A lateral push of 100 N for 0.2 s at the pelvis while running at 4 m/s: the runner recovers
 // and keeps running (no fall, mean speed over the last 4 s within 10 % of the request).
 TEST(RunAcceptance, LateralPushWhileRunningAtFourMetresPerSecond) {

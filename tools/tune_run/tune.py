@@ -36,7 +36,7 @@ SPACE = {
     'start_lean_time': ('add', 0.15), 'start_com_shift': ('add', 0.03), 'start_com_lateral': ('add', 0.02), 'step_lateral_capture': ('add', 0.3), 'start_step_com_ahead': ('add', 0.03),
     'start_thrust_deg': ('add', 5), 'start_push_com_ahead': ('add', 0.05), 'step_leg_length': ('add', 0.02),
     'start_knee_kp': ('mul', 0.3), 'stop_knee_kp': ('mul', 0.3), 'stop_capture_gain': ('add', 0.15), 'start_acceleration': ('add', 0.3), 'stop_max_reach': ('add', 0.05), 'stop_reach_com_behind': ('add', 0.04),
-    'stop_final_speed': ('add', 0.3), 'stop_deceleration': ('add', 0.3), 'stop_speed_gain': ('add', 0.03), 'stop_handover_speed': ('add', 0.2), 'stop_knee_kd': ('mul', 0.3), 'stop_body_pitch_deg': ('add', 4), 'stop_hip_kp': ('mul', 0.3), 'stop_hip_kd': ('mul', 0.3), 'stop_handover_time': ('add', 0.2), 'stop_rise_time': ('add', 0.3),
+    'stop_final_speed': ('add', 0.3), 'stop_deceleration': ('add', 0.3), 'stop_speed_gain': ('add', 0.03), 'stop_handover_speed': ('add', 0.2), 'stop_knee_kd': ('mul', 0.3), 'stop_body_pitch_deg': ('add', 4), 'stop_hip_kp': ('mul', 0.3), 'stop_hip_kd': ('mul', 0.3), 'stop_handover_time': ('add', 0.2), 'stop_rise_time': ('add', 0.3), 'stop_swing_compensation': ('add', 0.3), 'stop_waist_pitch_deg': ('add', 5), 'stop_swing_gain_scale': ('mul', 0.3),
 }
 
 def read_yaml(path):
@@ -138,9 +138,10 @@ def trial(exe, tmp, text, speed, seconds):
 def score(exe, tmp, text, speeds, seconds):
     total, detail = 0.0, []
     for v in speeds:
-        if os.environ.get('TUNE_STOP'):  # time without a fall, stillness at the end, and 2 for ending in 'stand'
+        if os.environ.get('TUNE_STOP'):  # time without a fall, stillness at the end, ending in 'stand' (weight TUNE_STOP_WEIGHT)
             T, still, standing = trial(exe, tmp, text, v, seconds)
-            total += T - 2.0 * still + 2.0 * standing
+            w = float(os.environ.get('TUNE_STOP_WEIGHT', '2'))
+            total += T - w * still + w * standing
             detail.append({'speed': v, 'time': round(T, 3), 'late_speed': round(still, 3), 'stand': standing})
             continue
         T, mean = trial(exe, tmp, text, v, seconds)

@@ -125,6 +125,10 @@ const std::vector<RunField>& runFields() {
     {"stop_max_reach", &RunParameters::stopMaxReach, false},
     {"stop_body_pitch_deg", &RunParameters::stopBodyPitch, true},
     {"stop_rise_time", &RunParameters::stopRiseTime, false},
+    {"stop_jump", &RunParameters::stopJump, false},
+    {"stop_swing_compensation", &RunParameters::stopSwingCompensation, false},
+    {"stop_waist_pitch_deg", &RunParameters::stopWaistPitch, true},
+    {"stop_swing_gain_scale", &RunParameters::stopSwingGainScale, false},
     {"stop_hip_kp", &RunParameters::stopHipKp, false},
     {"stop_hip_kd", &RunParameters::stopHipKd, false},
     {"stop_reach_com_behind", &RunParameters::stopReachComBehind, false},
@@ -388,6 +392,10 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
   if (handoverTime_ >= 0) return;
   const double speed = Vec2(com.velocity[0], com.velocity[1]).norm();
   const double loaded = 0.1 * actor_.mass * kGravity;
+  if (jumpStop_ && measureFoot(state, 0).force > loaded && measureFoot(state, 1).force > loaded) {
+    handOverToStand(state);  // the jump stop's landing
+    return;
+  }
   // Both feet down, side by side (not a lunge: the walking steps close that first), slow.
   const bool sideBySide = std::abs(ankleAheadOfCom(state, 0) - ankleAheadOfCom(state, 1)) < 0.2;
   if (speed <= p_.stopHandoverSpeed && sideBySide && measureFoot(state, 0).force > loaded && measureFoot(state, 1).force > loaded)
@@ -532,14 +540,15 @@ void RunController::runCommand(const SimTK::State& state, std::vector<ServoComma
     // The swing hip's torque reacts on the pelvis too: the stance hip takes it over, so the
     // pelvis feels only the attitude servo (the torque distribution of Yin et al.'s SIMBICON,
     // 2007: stance hip = −torso − swing hip). Added as a set-point shift of the stance servo.
-    if (p_.swingTorqueCompensation > 0) {
+    const double compensation = finalStep_ ? p_.stopSwingCompensation : p_.swingTorqueCompensation;
+    if (compensation > 0) {
       const LegDofs& swing = legs_[1 - s];
       for (auto [stanceDof, swingDof] : {std::pair{leg.hipPitch, swing.hipPitch}, std::pair{leg.hipRoll, swing.hipRoll}}) {
         if (stanceDof < 0 || swingDof < 0 || commands[stanceDof].kp <= 0) continue;
         const ServoCommand& c = commands[swingDof];
         const double limit = actor_.dofs[swingDof].description->torqueLimit;
         const double swingTorque = std::clamp(c.kp * (c.angle - q(swingDof)) + c.kd * (c.velocity - u(swingDof)), -limit, limit);
-        commands[stanceDof].angle -= w * p_.swingTorqueCompensation * swingTorque / commands[stanceDof].kp;
+        commands[stanceDof].angle -= w * compensation * swingTorque / commands[stanceDof].kp;
       }
     }
   }
@@ -676,6 +685,9 @@ void RunController::computeTargets(const SimTK::State& state) {
   target_[I.ankle] = p_.idleAnkle;
   if (I.toe >= 0) target_[I.toe] = 0;
   setSwingGains(I);
+  if (finalStep_)  // a stop step's swing is slower: its hip's reaction pitches the trunk forward
+    for (int dof : {I.hipPitch, I.hipRoll, I.knee})
+      if (dof >= 0) { targetKp_[dof] *= p_.stopSwingGainScale; targetKd_[dof] *= p_.stopSwingGainScale; }
   // Walking steps, with no flight between the stances: the standing start's first step and
   // the stop's last ones. The idle leg swings through and comes down ahead (a longer leg than
   // running's) while the stance foot is still down; its load swaps the legs' roles (update()).
@@ -702,10 +714,18 @@ void RunController::computeTargets(const SimTK::State& state) {
       target_[I.knee] = reach ? pose.knee : std::max(pose.knee, p_.idleKnee);
     } else {  // as in flight: the knee unfolds as the thigh swings forward to its place
       const double hipBehind = std::max(0.0, q(I.hipPitch) - pose.hipPitch);
-      const bool reach = ankleAheadOfCom(state, a) < p_.stopReachComBehind;
+      const bool reach = closingStep_ || ankleAheadOfCom(state, a) < p_.stopReachComBehind;
       target_[I.knee] = std::min(std::max(pose.knee, p_.idleKnee), pose.knee + p_.swingKneeHipCoupling * hipBehind + (reach ? 0.0 : 0.5));
     }
     target_[I.ankle] = p_.footPitchTouchdown - (pelvisPitch + target_[I.hipPitch] + target_[I.knee]);
+  }
+  // The jump stop (stop_jump): in the stop's last flight both legs reach for the ground side
+  // by side at the capture point, and the stand behaviour takes the landing on both feet.
+  if (jumpStop_ && st == kFlight) {
+    target_[I.hipPitch] = target_[A.hipPitch];
+    if (I.hipRoll >= 0 && A.hipRoll >= 0) target_[I.hipRoll] = -target_[A.hipRoll];
+    target_[I.knee] = target_[A.knee];
+    target_[I.ankle] = target_[A.ankle];
   }
   upperBodyTargets(state);
 }
@@ -736,7 +756,8 @@ void RunController::upperBodyTargets(const SimTK::State& state) {
     if (shoulder_[s][1] >= 0) target_[shoulder_[s][1]] = side[s] * p_.shoulderRoll;
     if (elbow_[s] >= 0) target_[elbow_[s]] = p_.elbow + p_.elbowSwing * (gamma - p_.armOffset);
   }
-  if (waist_[1] >= 0) target_[waist_[1]] = p_.waistPitch;
+  // The stop's walking steps: the upper trunk leans back over the braking legs.
+  if (waist_[1] >= 0) target_[waist_[1]] = finalStep_ ? p_.stopWaistPitch : p_.waistPitch;
   if (neck_[1] >= 0) target_[neck_[1]] = -(p_.bodyPitch + p_.waistPitch);
   for (int k = 0; k < 3; ++k)
     if (waist_[k] >= 0) {
@@ -812,8 +833,13 @@ void RunController::update(const SimTK::State& state) {
       handOverToStand(state);
       return;
     }
-    if (finalStep_ && Vec2(com.velocity[0], com.velocity[1]).norm() <= p_.stopHandoverSpeed) closingStep_ = true;
   }
+  // A stop step that has brought the body (nearly) to rest is followed by the closing step,
+  // whether or not the COM has come over the stance foot.
+  if (finalStep_ && machine_.current() != kFlight && Vec2(com.velocity[0], com.velocity[1]).norm() <= p_.stopHandoverSpeed)
+    closingStep_ = true;
+  if (p_.stopJump > 0 && stopping_ && machine_.current() == kFlight && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.stopFinalSpeed)
+    jumpStop_ = true;
   switch (machine_.current()) {
     case kStart:
       // The set phase: the stand behaviour balances the body while its COM target moves

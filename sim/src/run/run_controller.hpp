@@ -96,10 +96,14 @@ struct RunParameters {
   double stopFinalSpeed = 1.6;       // m/s: a touchdown slower than this is the last step (no push-off; the other foot comes down beside it)
   double stopHandoverSpeed = 1.0;    // m/s: with both feet loaded and the COM this slow, the stand controller takes over
   double stopHandoverTime = 0.3;     // s, the servo commands blend from the runner's to the stand's
+  double stopJump = 0;               // 1: the stop ends in a two-footed landing at the capture point (a jump stop) instead of walking steps
   double stopRiseTime = 1.0;         // s, the stand behaviour straightens the legs from the stop's crouch over this time
   double stopCaptureGain = 1.0;      // the stop's walking steps put the heel this × the capture point offset v·√(h/g) ahead of the hip
   double stopBodyPitch = -0.1;       // rad, the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
   double stopHipKp = 20, stopHipKd = 3;  // per kg, their stance hip (the attitude servo)
+  double stopSwingCompensation = 0;  // 0–1: their stance hip takes this share of the swing hip's reaction (swing_torque_compensation's)
+  double stopWaistPitch = 0;         // rad, their waist pitch (< 0: the upper trunk leans back)
+  double stopSwingGainScale = 1;     // × the swing gains of their idle leg
   double stopMaxReach = 0.35;        // m, but no further ahead (the friction must hold the braking leg)
   double stopReachComBehind = 0.05;  // m: a stop step's idle foot comes down once the stance ankle is at most this far ahead of the COM
   double stopKneeKp = 20, stopKneeKd = 1.5;     // per kg: the knee in the stop's walking steps (stiff: it holds the body, not a spring)
@@ -221,6 +225,7 @@ class RunController : public ActorController {
   double firstStepTime_ = -1;
   bool swingLifted_ = false;          // a walking step's idle foot has left the ground         // s, the standing start's first push-off (< 0: not yet)
   bool stopping_ = false;
+  bool jumpStop_ = false;             // the stop's last flight: both feet come down together (stop_jump)
   bool closingStep_ = false;          // the stop's last step: the idle foot comes down beside the stance foot
   bool finalStep_ = false;            // the stop walks: no push-off, each idle foot comes down ahead (capturePlacement)
   double stopStart_ = 0, stopFromSpeed_ = 0;  // s, m/s

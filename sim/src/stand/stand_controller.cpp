@@ -229,8 +229,11 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   // torques never jump when the state machine changes state.
   const double forward = balance.captureError[0];
   const double excess = std::max(0.0, std::abs(forward) - parameters_.hipStrategyDeadband);
-  const double pelvisPitchTarget = std::clamp(std::copysign(parameters_.hipStrategyGain * excess, forward),
-                                              -parameters_.hipStrategyMaxPitch, parameters_.hipStrategyMaxPitch);
+  double pelvisPitchTarget = std::clamp(std::copysign(parameters_.hipStrategyGain * excess, forward),
+                                        -parameters_.hipStrategyMaxPitch, parameters_.hipStrategyMaxPitch);
+  // After a take-over the pelvis, like the legs, comes upright from where it arrived.
+  if (!riseFrom_.empty())
+    pelvisPitchTarget += (1 - SmoothTransition{riseStart_, riseTime_, 0, 1}.value(state.getTime())) * risePelvisPitch_;
 
   const double mass = actor_.mass;
   const auto stance = [&](int dof, const char* kind) {
@@ -309,6 +312,7 @@ void StandController::takeOver(const SimTK::State& state, double riseTime) {
   const Mat33& R = actor_.bodies[0].getBodyRotation(state).asMat33();
   const double yaw = std::atan2(R(1, 0), R(0, 0));  // of the pelvis's forward (x) axis
   headingFromWorld_ = Rotation(-yaw, ZAxis);
+  risePelvisPitch_ = pitchRoll(headingFromWorld_ * actor_.bodies[0].getBodyRotation(state))[0];
   comErrorIntegral_ = Vec2(0, 0);
   calmSince_ = state.getTime();
   lastUpdate_ = state.getTime();

@@ -85,6 +85,7 @@ class StandController : public ActorController {
   SimTK::Vec2 comShift_{0, 0};                 // m, forward and left: setComShift
   std::vector<double> riseFrom_;               // [dof] rad, the pose at takeOver (empty: none)
   double riseStart_ = 0, riseTime_ = 0;        // s
+  double risePelvisPitch_ = 0;                 // rad, the pelvis pitch at takeOver
   double legNeutral(int dof, double time) const;  // a leg DOF's standing angle, rising after takeOver
   double calmSince_ = 0;
   SimTK::Vec2 comErrorIntegral_{0, 0};         // m·s
