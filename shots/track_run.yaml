@@ -6,9 +6,9 @@
 # Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
 # - it does not stop: the stop into a stand does not work yet (docs/running.md, "Round 5"),
 #   so the path has stop_at_end: false and the shot ends running;
-# - it ends 10 s in, about 7 m into the curve: the 4 m/s constants hold a path for 10–15 s
-#   (run longer, this run falls at 11.4 s in the curve);
-# - it wanders up to ~0.4 m across the lane line.
+# - it ends 10 s in, about 7 m into the curve (the same run holds to at least 16 s, a quarter
+#   of the way round; 10 s keeps the default render short);
+# - it wanders up to ~0.2 m across the lane line.
 # World frame: Z up, ground z = 0, metres, seconds; angles in degrees.
 
 shot: track_run

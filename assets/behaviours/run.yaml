@@ -164,3 +164,6 @@ by_speed:
     swing_knee_hip_coupling: 1.56783
     swing_unfold_time: 0.112215
     idle_knee_deg: 67.9424
+    path_lookahead: 2.32493      # on a path: run s3_path4_a (cmaes.py, 16 s from a stand onto a straight path at 4 m/s)
+    heading_bandwidth: 3.99271
+    roll_gain: 0.65544

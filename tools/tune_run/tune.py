@@ -11,7 +11,20 @@ nothing. Every trial is appended to LOG (JSON lines) and the best constants are 
 BEST (a complete run.yaml).
 usage: tune.py --speeds 4 --seconds 3 --sweeps 3 --log tools/tune_run/results/log.jsonl
                --best tools/tune_run/results/best_run.yaml [--exe build-run/bin/athletics]
-               [--params a,b,c]"""
+               [--params a,b,c]
+A constant of a by_speed entry is named vSPEED:KEY (v1.5:idle_knee_deg: the entry at 1.5 m/s).
+The trial (shared with cmaes.py and try.py) is shaped by the environment:
+  TUNE_NICE (19)             nice level of the simulations
+  TUNE_SPEED_WEIGHT (0.5)    weight of the relative speed error in the score
+  TUNE_MEAN_FROM (1.0)       s: the mean speed is taken from this time on
+  TUNE_STANDING              start from a stand (start.speed 0) instead of already running
+  TUNE_PATH                  run along a path, its points as YAML, e.g. "[[0, 0], [300, 0]]"
+                             (straight along x: the lateral measure below is then |y|)
+  TUNE_LATERAL_WEIGHT (0)    score -= this x mean |vy| (with TUNE_PATH: mean |y|) x time
+  TUNE_STOP                  a stop key at this time; the score is then time without a fall
+                             - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
+  TUNE_STOP_WEIGHT (2)       that w
+  TUNE_GROUND_STIFFNESS, TUNE_GROUND_DISSIPATION  the ground (1e6 Pa, 1 s/m)"""
 import argparse, csv, io, json, os, re, shutil, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -32,7 +45,8 @@ SPACE = {
     'stance_momentum_gain': ('add', 0.2), 'swing_torque_compensation': ('add', 0.25),
     'placement_actual_attitude': ('add', 0.25), 'touchdown_pitch_gain': ('add', 0.1), 'thrust_com_ahead': ('add', 0.05),
     'knee_thrust_weight': ('add', 0.25), 'speed_integral_gain': ('add', 0.1), 'speed_integral_limit': ('add', 0.04),
-    # session 3: the standing start
+    # session 3: path following, the standing start
+    'path_lookahead': ('add', 1.0), 'heading_bandwidth': ('mul', 0.3), 'roll_gain': ('add', 0.3),
     'start_lean_time': ('add', 0.15), 'start_com_shift': ('add', 0.03), 'start_com_lateral': ('add', 0.02), 'step_lateral_capture': ('add', 0.3), 'start_step_com_ahead': ('add', 0.03),
     'start_thrust_deg': ('add', 5), 'start_push_com_ahead': ('add', 0.05), 'step_leg_length': ('add', 0.02),
     'start_knee_kp': ('mul', 0.3), 'stop_knee_kp': ('mul', 0.3), 'stop_capture_gain': ('add', 0.15), 'start_acceleration': ('add', 0.3), 'stop_max_reach': ('add', 0.05), 'stop_reach_com_behind': ('add', 0.04),
@@ -108,6 +122,9 @@ def trial(exe, tmp, text, speed, seconds):
     text_shot = SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed)
     if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
+    if os.environ.get('TUNE_PATH'):  # a path (its points, JSON) instead of a fixed heading
+        text_shot = text_shot.replace(', heading: 0, ramp: 0}', ', ramp: 0}').replace(
+            '    choreography:', '    path: {points: %s, stop_at_end: false}\n    choreography:' % os.environ['TUNE_PATH'])
     if os.environ.get('TUNE_STANDING'):  # the standing start: at rest, the desired speed ramps up from the first step
         text_shot = text_shot.replace('start: {position: [0, 0], heading: 0, speed: %s}' % speed, 'start: {position: [0, 0], heading: 0, speed: 0}')
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
@@ -124,7 +141,10 @@ def trial(exe, tmp, text, speed, seconds):
     rows = list(csv.reader(io.StringIO(csvtext)))[1:]
     t = [float(r[0]) for r in rows]; vx = [float(r[1]) for r in rows]
     sideways = [abs(float(r[2])) for r in rows if float(r[0]) >= 1.0]
-    global last_sideways  # mean |vy| after 1 s, for TUNE_LATERAL_WEIGHT
+    if os.environ.get('TUNE_PATH'):  # along a straight path on the x axis: sideways is the distance off it
+        position = list(csv.reader(io.StringIO(subprocess.run([exe, 'inspect', out, '--csv', 'actors/man/com'], capture_output=True, text=True).stdout)))[1:]
+        sideways = [abs(float(r[2])) for r in position if float(r[0]) >= 1.0]
+    global last_sideways  # mean |vy| after 1 s (with TUNE_PATH: mean |y|, m), for TUNE_LATERAL_WEIGHT
     last_sideways = sum(sideways) / len(sideways) if sideways else 0.0
     T = t[-1] if t else 0.0
     if os.environ.get('TUNE_STOP'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
