@@ -18,9 +18,9 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_SPEED_WEIGHT (0.5)    weight of the relative speed error in the score
   TUNE_MEAN_FROM (1.0)       s: the mean speed is taken from this time on
   TUNE_STANDING              start from a stand (start.speed 0) instead of already running
-  TUNE_PATH                  run along a path, its points as YAML, e.g. "[[0, 0], [300, 0]]"
-                             (straight along x: the lateral measure below is then |y|)
-  TUNE_LATERAL_WEIGHT (0)    score -= this x mean |vy| (with TUNE_PATH: mean |y|) x time
+  TUNE_PATH                  run along a path, its points as JSON/YAML, e.g. "[[0, 0], [20, 0], [20, 30]]"
+  TUNE_CORNER (6)            its corner radius, m (the lateral measure below is the distance off it)
+  TUNE_LATERAL_WEIGHT (0)    score -= this x mean |vy| (with TUNE_PATH: mean distance off it) x time
   TUNE_STOP                  a stop key at this time; the score is then time without a fall
                              - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
   TUNE_STOP_WEIGHT (2)       that w
@@ -116,6 +116,34 @@ sim:
 
 last_sideways = 0.0
 
+def path_distance(points, radius, x, y):
+    """Distance (m) from (x, y) to a path of straight legs joined by arcs of `radius` at the
+    corners (as the shot's path with corner_radius; 0: a polyline)."""
+    import math
+    def segment(a, b):
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        t = max(0.0, min(1.0, ((x - a[0]) * dx + (y - a[1]) * dy) / max(1e-12, dx * dx + dy * dy)))
+        return math.hypot(x - a[0] - t * dx, y - a[1] - t * dy)
+    ends, best = [points[0]], float('inf')
+    for i in range(1, len(points) - 1):
+        p0, p1, p2 = points[i - 1], points[i], points[i + 1]
+        d1 = [(p1[k] - p0[k]) / math.dist(p0, p1) for k in (0, 1)]
+        d2 = [(p2[k] - p1[k]) / math.dist(p1, p2) for k in (0, 1)]
+        turn = math.atan2(d1[0] * d2[1] - d1[1] * d2[0], d1[0] * d2[0] + d1[1] * d2[1])
+        tangent = radius * math.tan(abs(turn) / 2)
+        t1 = [p1[k] - d1[k] * tangent for k in (0, 1)]
+        t2 = [p1[k] + d2[k] * tangent for k in (0, 1)]
+        best = min(best, segment(ends[-1], t1))
+        if radius > 0:
+            side = 1 if turn > 0 else -1
+            centre = [t1[0] - side * d1[1] * radius, t1[1] + side * d1[0] * radius]
+            a1 = math.atan2(t1[1] - centre[1], t1[0] - centre[0])
+            a = math.atan2(y - centre[1], x - centre[0])
+            within = (math.remainder(a - a1, 2 * math.pi) * side) % (2 * math.pi) <= abs(turn)
+            if within: best = min(best, abs(math.hypot(x - centre[0], y - centre[1]) - radius))
+        ends.append(t2)
+    return min(best, segment(ends[-1], points[-1]))
+
 def trial(exe, tmp, text, speed, seconds):
     root = make_root(tmp, text)
     shot = os.path.join(tmp, 'shot.yaml')
@@ -124,7 +152,8 @@ def trial(exe, tmp, text, speed, seconds):
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
     if os.environ.get('TUNE_PATH'):  # a path (its points, JSON) instead of a fixed heading
         text_shot = text_shot.replace(', heading: 0, ramp: 0}', ', ramp: 0}').replace(
-            '    choreography:', '    path: {points: %s, stop_at_end: false}\n    choreography:' % os.environ['TUNE_PATH'])
+            '    choreography:', '    path: {points: %s, corner_radius: %s, stop_at_end: false}\n    choreography:'
+            % (os.environ['TUNE_PATH'], os.environ.get('TUNE_CORNER', '6')))
     if os.environ.get('TUNE_STANDING'):  # the standing start: at rest, the desired speed ramps up from the first step
         text_shot = text_shot.replace('start: {position: [0, 0], heading: 0, speed: %s}' % speed, 'start: {position: [0, 0], heading: 0, speed: 0}')
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
@@ -141,10 +170,12 @@ def trial(exe, tmp, text, speed, seconds):
     rows = list(csv.reader(io.StringIO(csvtext)))[1:]
     t = [float(r[0]) for r in rows]; vx = [float(r[1]) for r in rows]
     sideways = [abs(float(r[2])) for r in rows if float(r[0]) >= 1.0]
-    if os.environ.get('TUNE_PATH'):  # along a straight path on the x axis: sideways is the distance off it
+    if os.environ.get('TUNE_PATH'):  # along a path: sideways is the distance off it
         position = list(csv.reader(io.StringIO(subprocess.run([exe, 'inspect', out, '--csv', 'actors/man/com'], capture_output=True, text=True).stdout)))[1:]
-        sideways = [abs(float(r[2])) for r in position if float(r[0]) >= 1.0]
-    global last_sideways  # mean |vy| after 1 s (with TUNE_PATH: mean |y|, m), for TUNE_LATERAL_WEIGHT
+        points = json.loads(os.environ['TUNE_PATH'])
+        radius = float(os.environ.get('TUNE_CORNER', '0'))
+        sideways = [path_distance(points, radius, float(r[1]), float(r[2])) for r in position if float(r[0]) >= 1.0]
+    global last_sideways  # mean |vy| after 1 s (with TUNE_PATH: mean distance off the path, m), for TUNE_LATERAL_WEIGHT
     last_sideways = sum(sideways) / len(sideways) if sideways else 0.0
     T = t[-1] if t else 0.0
     if os.environ.get('TUNE_STOP'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
