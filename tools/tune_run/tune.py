@@ -25,7 +25,7 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
                              - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
   TUNE_STOP_WEIGHT (2)       that w
   TUNE_GROUND_STIFFNESS, TUNE_GROUND_DISSIPATION  the ground (1e6 Pa, 1 s/m)"""
-import argparse, csv, io, json, os, re, shutil, subprocess, sys, tempfile, time
+import argparse, csv, io, json, math, os, re, shutil, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 # name: (kind, initial step)   kind 'mul': multiplicative step, 'add': additive step
@@ -119,7 +119,6 @@ last_sideways = 0.0
 def path_distance(points, radius, x, y):
     """Distance (m) from (x, y) to a path of straight legs joined by arcs of `radius` at the
     corners (as the shot's path with corner_radius; 0: a polyline)."""
-    import math
     def segment(a, b):
         dx, dy = b[0] - a[0], b[1] - a[1]
         t = max(0.0, min(1.0, ((x - a[0]) * dx + (y - a[1]) * dy) / max(1e-12, dx * dx + dy * dy)))

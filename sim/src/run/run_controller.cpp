@@ -125,7 +125,6 @@ const std::vector<RunField>& runFields() {
     {"stop_max_reach", &RunParameters::stopMaxReach, false},
     {"stop_body_pitch_deg", &RunParameters::stopBodyPitch, true},
     {"stop_rise_time", &RunParameters::stopRiseTime, false},
-    {"stop_jump", &RunParameters::stopJump, false},
     {"stop_swing_compensation", &RunParameters::stopSwingCompensation, false},
     {"stop_waist_pitch_deg", &RunParameters::stopWaistPitch, true},
     {"stop_swing_gain_scale", &RunParameters::stopSwingGainScale, false},
@@ -392,10 +391,6 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
   if (handoverTime_ >= 0) return;
   const double speed = Vec2(com.velocity[0], com.velocity[1]).norm();
   const double loaded = 0.1 * actor_.mass * kGravity;
-  if (jumpStop_ && measureFoot(state, 0).force > loaded && measureFoot(state, 1).force > loaded) {
-    handOverToStand(state);  // the jump stop's landing
-    return;
-  }
   // Both feet down, side by side (not a lunge: the walking steps close that first), slow.
   const bool sideBySide = std::abs(ankleAheadOfCom(state, 0) - ankleAheadOfCom(state, 1)) < 0.2;
   if (speed <= p_.stopHandoverSpeed && sideBySide && measureFoot(state, 0).force > loaded && measureFoot(state, 1).force > loaded)
@@ -520,7 +515,7 @@ void RunController::runCommand(const SimTK::State& state, std::vector<ServoComma
     const Vec3 average = headingFromWorld * actorAverageAngularVelocity(matter_, actor_, state);
     for (int k = 0; k < 2; ++k) rate[k] = (1 - p_.stanceMomentumGain) * rate[k] + p_.stanceMomentumGain * average[k];
   }
-  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
+  const auto q = [&](int dof) { return dofAngle(state, dof); };
   const auto u = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneU(state, actor_.dofs[dof].coordinate); };
   for (int s = 0; s < 2; ++s) {
     const double w = stanceWeight_[s].value(t);
@@ -563,7 +558,7 @@ void RunController::computeTargets(const SimTK::State& state) {
   const Vec3 velocity = headingFromWorld * com.velocity;
   const Rotation R_HP = headingFromWorld * actor_.bodies[0].getBodyRotation(state);
   const double pelvisPitch = attitude(R_HP)[0];
-  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
+  const auto q = [&](int dof) { return dofAngle(state, dof); };
   const auto setGains = [&](int dof, double kpPerKg, double kdPerKg) {
     if (dof < 0) return;
     targetKp_[dof] = kpPerKg * mass;
@@ -719,15 +714,11 @@ void RunController::computeTargets(const SimTK::State& state) {
     }
     target_[I.ankle] = p_.footPitchTouchdown - (pelvisPitch + target_[I.hipPitch] + target_[I.knee]);
   }
-  // The jump stop (stop_jump): in the stop's last flight both legs reach for the ground side
-  // by side at the capture point, and the stand behaviour takes the landing on both feet.
-  if (jumpStop_ && st == kFlight) {
-    target_[I.hipPitch] = target_[A.hipPitch];
-    if (I.hipRoll >= 0 && A.hipRoll >= 0) target_[I.hipRoll] = -target_[A.hipRoll];
-    target_[I.knee] = target_[A.knee];
-    target_[I.ankle] = target_[A.ankle];
-  }
   upperBodyTargets(state);
+}
+
+double RunController::dofAngle(const SimTK::State& state, int dof) const {
+  return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate);
 }
 
 double RunController::capturePlacement(double forwardSpeed, double comHeight) const {
@@ -746,7 +737,7 @@ RunController::LegPose RunController::legInverseKinematics(const Vec3& hipToAnkl
 
 void RunController::upperBodyTargets(const SimTK::State& state) {
   const double side[2] = {1, -1};  // +y is the left
-  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
+  const auto q = [&](int dof) { return dofAngle(state, dof); };
 
   // Arms (equation 6): each shoulder swings with the opposite hip; elbows with the shoulder.
   for (int s = 0; s < 2; ++s) {
@@ -823,7 +814,7 @@ void RunController::update(const SimTK::State& state) {
     active_ = 1 - active_;
     touchdownTime_ = t;
     comTouchdownHeight_ = comLiftoffHeight_ = com.position[2];
-    kneeRest_ = matter_.getMobilizedBody(actor_.dofs[legs_[active_].knee].body).getOneQ(state, actor_.dofs[legs_[active_].knee].coordinate);
+    kneeRest_ = dofAngle(state, legs_[active_].knee);
     alphaLo_[0] = angle_[legs_[1 - active_].hipPitch].at(t);
     betaLo_[0] = angle_[legs_[active_].hipPitch].at(t);
     machine_.transition(kLoading, t);
@@ -838,8 +829,6 @@ void RunController::update(const SimTK::State& state) {
   // whether or not the COM has come over the stance foot.
   if (finalStep_ && machine_.current() != kFlight && Vec2(com.velocity[0], com.velocity[1]).norm() <= p_.stopHandoverSpeed)
     closingStep_ = true;
-  if (p_.stopJump > 0 && stopping_ && machine_.current() == kFlight && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.stopFinalSpeed)
-    jumpStop_ = true;
   switch (machine_.current()) {
     case kStart:
       // The set phase: the stand behaviour balances the body while its COM target moves
@@ -868,7 +857,7 @@ void RunController::update(const SimTK::State& state) {
         speedErrorIntegral_ = 0;
         alphaLo_[0] = angle_[legs_[1].hipPitch].at(t);
         betaLo_[0] = angle_[legs_[0].hipPitch].at(t);
-        kneeRest_ = matter_.getMobilizedBody(actor_.dofs[legs_[0].knee].body).getOneQ(state, actor_.dofs[legs_[0].knee].coordinate);
+        kneeRest_ = dofAngle(state, legs_[0].knee);
         machine_.transition(kHeelToe, t);
       }
       break;
@@ -894,7 +883,7 @@ void RunController::update(const SimTK::State& state) {
         }
         // The knee is a spring whose rest angle is the touchdown angle: it stores the energy
         // of the landing rather than adding or removing it.
-        kneeRest_ = matter_.getMobilizedBody(actor_.dofs[legs_[active_].knee].body).getOneQ(state, actor_.dofs[legs_[active_].knee].coordinate);
+        kneeRest_ = dofAngle(state, legs_[active_].knee);
         machine_.transition(kLoading, t);
       }
       break;

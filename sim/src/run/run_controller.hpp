@@ -96,7 +96,6 @@ struct RunParameters {
   double stopFinalSpeed = 1.6;       // m/s: a touchdown slower than this is the last step (no push-off; the other foot comes down beside it)
   double stopHandoverSpeed = 1.0;    // m/s: with both feet loaded and the COM this slow, the stand controller takes over
   double stopHandoverTime = 0.3;     // s, the servo commands blend from the runner's to the stand's
-  double stopJump = 0;               // 1: the stop ends in a two-footed landing at the capture point (a jump stop) instead of walking steps
   double stopRiseTime = 1.0;         // s, the stand behaviour straightens the legs from the stop's crouch over this time
   double stopCaptureGain = 1.0;      // the stop's walking steps put the heel this × the capture point offset v·√(h/g) ahead of the hip
   double stopBodyPitch = -0.1;       // rad, the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
@@ -187,6 +186,7 @@ class RunController : public ActorController {
   double ankleAheadOfCom(const SimTK::State& state, int leg) const;  // m, along the desired heading
   bool firstStance() const { return standingStart_ && stanceDurations_.empty(); }  // the standing start's first (left) stance
   bool walkingStep() const { return firstStance() || finalStep_; }  // a stance whose idle foot comes down before it ends
+  double dofAngle(const SimTK::State& state, int dof) const;  // rad, the DOF's coordinate
   double capturePlacement(double forwardSpeed, double comHeight) const;  // m, the stop's heel ahead of the hip
   void computeTargets(const SimTK::State& state);
   void upperBodyTargets(const SimTK::State& state);  // computeTargets(): arms (equation 6), trunk, head
@@ -225,7 +225,6 @@ class RunController : public ActorController {
   double firstStepTime_ = -1;
   bool swingLifted_ = false;          // a walking step's idle foot has left the ground         // s, the standing start's first push-off (< 0: not yet)
   bool stopping_ = false;
-  bool jumpStop_ = false;             // the stop's last flight: both feet come down together (stop_jump)
   bool closingStep_ = false;          // the stop's last step: the idle foot comes down beside the stance foot
   bool finalStep_ = false;            // the stop walks: no push-off, each idle foot comes down ahead (capturePlacement)
   double stopStart_ = 0, stopFromSpeed_ = 0;  // s, m/s
