@@ -121,6 +121,8 @@ run:
 # Sets at some speeds (RunSchedule: base + these keys, interpolated linearly in the desired
 # speed, held beyond the ends). 4.0: tools/tune_run/cmaes.py run f4 (4 m/s only, 20 s trials,
 # speed weight 3, from run e4's best; log tools/tune_run/results/s2_cmaes_f4_*), generation 1.
+# 5.0: cmaes.py run s4_run5_a (5 m/s only, 12 s trials, speed weight 3, population 8, sigma 0.5,
+# started from the 4.0 set; log tools/tune_run/results/s4_run5_a_*), its best (generation 14).
 by_speed:
   - speed: 1.5                 # jogging: the standing start's acceleration and the stop's last steps
     leg_length_touchdown: 0.8453
@@ -164,5 +166,35 @@ by_speed:
     swing_unfold_time: 0.112215
     idle_knee_deg: 67.9424
     path_lookahead: 2.32493      # on a path: run s3_path4_a (cmaes.py, 16 s from a stand onto a straight path at 4 m/s)
+    heading_bandwidth: 3.99271
+    roll_gain: 0.65544
+  - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
+    speed_integral_gain: 0.157831
+    speed_integral_limit: 0.151724
+    speed_gain: 0.0617142
+    placement_actual_attitude: 0.448214
+    leg_length_touchdown: 0.852814
+    ground_speed_match: -0.0575265
+    stance_duration_initial: 0.0387945
+    toe_contact_fraction: 0.300839
+    thrust_com_ahead: 0.0244942
+    knee_stance_kp: 8.34599
+    hip_stance_kp: 26.6743
+    hip_stance_kd: 8.44231
+    stance_momentum_gain: 0.881348
+    swing_torque_compensation: -0.349391
+    ankle_thrust_deg: 28.3122
+    ankle_thrust_kp: 18.9287
+    knee_thrust_deg: 18.2197
+    knee_thrust_weight: 1.11082
+    liftoff_vz: 0.84475
+    touchdown_pitch_gain: 0.024465
+    body_pitch_deg: 8.30637
+    swing_hip_kp: 10.1721
+    swing_hip_kd: 2.04483
+    swing_knee_hip_coupling: 2.79996
+    swing_unfold_time: 0.103827
+    idle_knee_deg: 70.4528
+    path_lookahead: 2.32493      # on a path: the 4.0 set's
     heading_bandwidth: 3.99271
     roll_gain: 0.65544

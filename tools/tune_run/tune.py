@@ -21,6 +21,7 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_PATH                  run along a path, its points as JSON/YAML, e.g. "[[0, 0], [20, 0], [20, 30]]"
   TUNE_CORNER (6)            its corner radius, m (the lateral measure below is the distance off it)
   TUNE_LATERAL_WEIGHT (0)    score -= this x mean |vy| (with TUNE_PATH: mean distance off it) x time
+  TUNE_KEYS                  more speed keys after the first, JSON [[time, speed, ramp], ...] (a speed change)
   TUNE_STOP                  a stop key at this time; the score is then time without a fall
                              - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
   TUNE_STOP_WEIGHT (2)       that w
@@ -149,6 +150,9 @@ def trial(exe, tmp, text, speed, seconds):
     text_shot = SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed)
     if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
+    if os.environ.get('TUNE_KEYS'):  # more speed keys, JSON [[time, speed, ramp], ...]
+        extra = ''.join('\n      - {time: %s, speed: %s, heading: 0, ramp: %s}' % tuple(k) for k in json.loads(os.environ['TUNE_KEYS']))
+        text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}' + extra, 1)
     if os.environ.get('TUNE_PATH'):  # a path (its points, JSON) instead of a fixed heading
         text_shot = text_shot.replace(', heading: 0, ramp: 0}', ', ramp: 0}').replace(
             '    choreography:', '    path: {points: %s, corner_radius: %s, stop_at_end: false}\n    choreography:'
@@ -174,8 +178,9 @@ def trial(exe, tmp, text, speed, seconds):
         points = json.loads(os.environ['TUNE_PATH'])
         radius = float(os.environ.get('TUNE_CORNER', '0'))
         sideways = [path_distance(points, radius, float(r[1]), float(r[2])) for r in position if float(r[0]) >= 1.0]
-    global last_sideways  # mean |vy| after 1 s (with TUNE_PATH: mean distance off the path, m), for TUNE_LATERAL_WEIGHT
+    global last_sideways, last_sideways_max  # mean |vy| after 1 s (with TUNE_PATH: mean distance off the path, m), for TUNE_LATERAL_WEIGHT; and the worst
     last_sideways = sum(sideways) / len(sideways) if sideways else 0.0
+    last_sideways_max = max(sideways) if sideways else 0.0
     T = t[-1] if t else 0.0
     if os.environ.get('TUNE_STOP'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
         late = [abs(v) for tt, v in zip(t, vx) if tt >= T - 2.0]
