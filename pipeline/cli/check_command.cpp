@@ -1,4 +1,5 @@
 // athletics check SHOT.yaml [--root DIR]: validate a shot, write nothing.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -30,7 +31,7 @@ std::string plural(std::size_t count, const char* word) {
   return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
 }
 
-// "  bob: run from a stand; path 57.4 m, 2 corners, tightest radius 6 m (holds up to 4.24 m/s); stops at the end of
+// "  bob: run from a stand; path 57.4 m, 2 corners, tightest radius 16 m (holds up to 4 m/s); stops at the end of
 // the path"
 std::string runSummary(const Actor& actor) {
   char text[256];
@@ -48,7 +49,8 @@ std::string runSummary(const Actor& actor) {
     std::snprintf(text, sizeof text, "; path %.1f m, %s", path.length(), plural(corners, "corner").c_str());
     line += text;
     if (corners > 0) {
-      const double holds = std::floor(100 * std::sqrt(kRunMaxLateralAcceleration * path.minimumRadius())) / 100;
+      // The corner's limit, or the runner's top speed if that comes first.
+      const double holds = std::min(kRunMaxSpeed, std::floor(100 * std::sqrt(kRunMaxLateralAcceleration * path.minimumRadius())) / 100);
       std::snprintf(text, sizeof text, ", tightest radius %g m (holds up to %g m/s)", path.minimumRadius(), holds);
       line += text;
     }

@@ -528,7 +528,9 @@ TEST_F(ShotTest, RunTakesNoPose) {
 namespace athletics {
 namespace {
 
-// A runner on a 90° corner of radius 6 m at 4 m/s (the turn), stopping on a cue.
+// A runner on a 90° corner of radius 16 m at 4 m/s, stopping on a cue: 4²/16 = 1 m/s², the most
+// sideways acceleration check allows (kRunMaxLateralAcceleration). The turn, radius 6 m
+// at 4 m/s, is beyond what the run controller holds and so rejected.
 const char* kRunPath =
     "shot: test\n"                                          // 1
     "frames: [1, 240]\n"                                    // 2
@@ -539,7 +541,7 @@ const char* kRunPath =
     "    behaviour: run\n"                                  // 7
     "    start: {speed: 4}\n"                               // 8
     "    path:\n"                                           // 9
-    "      corner_radius: 6\n"                              // 10
+    "      corner_radius: 16\n"                             // 10
     "      points: [[0, 0], [20, 0], [20, 20]]\n"           // 11
     "    choreography:\n"                                   // 12
     "      - {time: 0, speed: 4}\n"                         // 13
@@ -553,10 +555,10 @@ TEST_F(ShotTest, RunPathAndStopAreRead) {
   ASSERT_TRUE(bob.path);
   ASSERT_EQ(bob.path->waypoints.size(), 3u);
   EXPECT_DOUBLE_EQ(bob.path->waypoints[1].x, 20);
-  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 6);
+  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 16);
   EXPECT_DOUBLE_EQ(bob.path->waypoints[0].cornerRadius, 0);  // the ends are not corners
   EXPECT_DOUBLE_EQ(bob.path->waypoints[2].cornerRadius, 0);
-  EXPECT_DOUBLE_EQ(bob.path->cornerRadius, 6);
+  EXPECT_DOUBLE_EQ(bob.path->cornerRadius, 16);
   EXPECT_TRUE(bob.path->stopAtEnd);
   EXPECT_EQ(bob.choreography.at(1).numbers.at("stop"), 1);
   EXPECT_EQ(bob.choreography.at(1).numbers.size(), 1u);
@@ -564,9 +566,9 @@ TEST_F(ShotTest, RunPathAndStopAreRead) {
 
 TEST_F(ShotTest, RunPathSetsTheStartAndItsOwnRadii) {
   const Shot shot = load(replaced(replaced(kRunPath, "    start: {speed: 4}\n", ""), kPathPoints,
-                                  "[[0, 0], [0, 20, 8], [20, 20]]"));
+                                  "[[0, 0], [0, 20, 18], [20, 20]]"));  // 18 m of each 20 m segment
   const Actor& bob = shot.actors.at(0);
-  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 8);  // its own radius over corner_radius
+  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 18);  // its own radius over corner_radius
   EXPECT_DOUBLE_EQ(bob.startSpeed, 0);                       // from a stand
   EXPECT_NEAR(bob.startHeadingRad, M_PI / 2, 1e-12);         // along the first segment, +Y
   EXPECT_DOUBLE_EQ(bob.startPosition[0], 0);
@@ -577,9 +579,9 @@ TEST_F(ShotTest, RunPathSetsTheStartAndItsOwnRadii) {
 }
 
 TEST_F(ShotTest, RunPathWithoutStopAtEnd) {
-  const Shot shot = load(replaced(kRunPath, "      corner_radius: 6\n", "      corner_radius: 6\n      stop_at_end: false\n"));
+  const Shot shot = load(replaced(kRunPath, "      corner_radius: 16\n", "      corner_radius: 16\n      stop_at_end: false\n"));
   EXPECT_FALSE(shot.actors[0].path->stopAtEnd);
-  expectError(replaced(kRunPath, "      corner_radius: 6\n", "      corner_radius: 6\n      stop_at_end: maybe\n"), 11,
+  expectError(replaced(kRunPath, "      corner_radius: 16\n", "      corner_radius: 16\n      stop_at_end: maybe\n"), 11,
               20, "actors[0].path.stop_at_end", "expected true or false");
 }
 
@@ -626,7 +628,7 @@ TEST_F(ShotTest, PathDoublingBack) {
 }
 
 TEST_F(ShotTest, PathCornerWithoutARadius) {
-  expectError(replaced(kRunPath, "      corner_radius: 6\n", ""), 10, 24, "actors[0].path.points[1]",
+  expectError(replaced(kRunPath, "      corner_radius: 16\n", ""), 10, 24, "actors[0].path.points[1]",
               "the path turns 90° here and the corner has no radius: give the path a corner_radius");
 }
 
@@ -640,13 +642,13 @@ TEST_F(ShotTest, PathRadiusOnAnEndPoint) {
 TEST_F(ShotTest, PathRadiusMustBePositive) {
   expectError(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0, 0], [20, 20]]"), 11, 32,
               "actors[0].path.points[1][2]", "allowed: > 0 m");
-  expectError(replaced(kRunPath, "corner_radius: 6", "corner_radius: -6"), 10, 22, "actors[0].path.corner_radius",
+  expectError(replaced(kRunPath, "corner_radius: 16", "corner_radius: -16"), 10, 22, "actors[0].path.corner_radius",
               "allowed: > 0 m");
 }
 
 TEST_F(ShotTest, PathArcLongerThanItsSegment) {
   // A 90° corner of radius 12 needs 12 m of each segment; the first is 10 m.
-  expectError(replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [10, 0], [10, 30]]"), "corner_radius: 6",
+  expectError(replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [10, 0], [10, 30]]"), "corner_radius: 16",
                        "corner_radius: 12"),
               11, 24, "actors[0].path.points[1]",
               "the corner's arc (radius 12 m, turn 90°) needs 12 m (R·tan(θ/2)) of the segment to points[0] [0, 0], "
@@ -654,39 +656,56 @@ TEST_F(ShotTest, PathArcLongerThanItsSegment) {
 }
 
 TEST_F(ShotTest, PathNeighbouringArcsOverlap) {
-  // Two 90° corners 8 m apart with radius 6: 6 + 6 > 8 m; the later corner may have 2 m.
-  expectError(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0], [20, 8], [40, 8]]"), 11, 33,
+  // Two 90° corners 8 m apart with radius 6: 6 + 6 > 8 m; the later corner may have 2 m. The
+  // geometry is checked before the speed, so radius 6 (too tight at 4 m/s) still reports this.
+  expectError(replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0], [20, 8], [40, 8]]"), "corner_radius: 16",
+                       "corner_radius: 6"),
+              11, 33,
               "actors[0].path.points[2]",
               "of which the corner at points[1] [20, 0] needs 6 m; supported here: radius ≤ 2 m");
 }
 
 TEST_F(ShotTest, PathCornerTooTightForTheSpeed) {
-  // v²/R ≤ 3 m/s²: at 4 m/s the radius must be at least 16/3 = 5.33 m.
-  expectError(replaced(kRunPath, "corner_radius: 6", "corner_radius: 5"), 11, 24, "actors[0].path.points[1]",
-              "corner radius 5 m is too tight at 4 m/s (start.speed, the fastest this run asks for): v²/R = 3.2 m/s² "
-              "is more sideways acceleration than the runner holds (3 m/s²); supported at 4 m/s: radius ≥ 5.34 m, "
+  // v²/R ≤ 1 m/s²: at 4 m/s the radius must be at least 16 m (the fixture's, exactly at the limit).
+  expectError(replaced(kRunPath, "corner_radius: 16", "corner_radius: 15"), 11, 24, "actors[0].path.points[1]",
+              "corner radius 15 m is too tight at 4 m/s (start.speed, the fastest this run asks for): v²/R = 1.06667 "
+              "m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 4 m/s: radius ≥ 16 m, "
               "or a run of at most 3.87 m/s for this radius");
-  EXPECT_NO_THROW(load(replaced(kRunPath, "corner_radius: 6", "corner_radius: 5.34")));
-  // At 5 m/s (a later key) the limit is 8.33 m, whatever the speed on the straight before it.
-  expectError(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8, speed: 5}"), 11, 24, "actors[0].path.points[1]",
-              "at 5 m/s (choreography[1].speed, the fastest this run asks for)");
-  EXPECT_NO_THROW(load(replaced(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8, speed: 5}"),
-                                "corner_radius: 6", "corner_radius: 8.34")));
+  EXPECT_NO_THROW(load(kRunPath));
+  // At 5 m/s (a later key) the limit is 25 m, whatever the speed on the straight before it; the
+  // segments are 30 m so that a 25 m arc fits.
+  const std::string faster = replaced(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8, speed: 5}"), kPathPoints,
+                                      "[[0, 0], [30, 0], [30, 30]]");
+  expectError(faster, 11, 24, "actors[0].path.points[1]",
+              "corner radius 16 m is too tight at 5 m/s (choreography[1].speed, the fastest this run asks for): "
+              "v²/R = 1.5625 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 5 m/s: "
+              "radius ≥ 25 m, or a run of at most 4 m/s for this radius");
+  expectError(replaced(faster, "corner_radius: 16", "corner_radius: 24.9"), 11, 24, "actors[0].path.points[1]",
+              "supported at 5 m/s: radius ≥ 25 m, or a run of at most 4.98 m/s for this radius");
+  EXPECT_NO_THROW(load(replaced(faster, "corner_radius: 16", "corner_radius: 25")));
 }
 
 TEST_F(ShotTest, PathCornerCheckedAtTheDefaultSpeedUnlessAKeySetsOneAtZero) {
-  std::string fromStand = replaced(replaced(kRunPath, "    start: {speed: 4}\n", ""), "corner_radius: 6",
-                                   "corner_radius: 2.5");
-  // 2.5 m/s from t = 0: 2.5²/2.5 = 2.5 m/s², allowed.
+  std::string fromStand = replaced(replaced(kRunPath, "    start: {speed: 4}\n", ""), "corner_radius: 16",
+                                   "corner_radius: 6.25");
+  // 2.5 m/s from t = 0: 2.5²/6.25 = 1 m/s², allowed.
   EXPECT_NO_THROW(load(replaced(fromStand, "{time: 0, speed: 4}", "{time: 0, speed: 2.5}")));
-  // Below what even the slowest run holds: 2.5²/3 = 2.08 m.
-  expectError(replaced(replaced(fromStand, "{time: 0, speed: 4}", "{time: 0, speed: 2.5}"), "corner_radius: 2.5",
-                       "corner_radius: 2"),
+  // Below what even the slowest run holds: 2.5²/1 = 6.25 m.
+  expectError(replaced(replaced(fromStand, "{time: 0, speed: 4}", "{time: 0, speed: 2.5}"), "corner_radius: 6.25",
+                       "corner_radius: 6"),
               10, 24, "actors[0].path.points[1]",
-              "radius ≥ 2.09 m (even at the runner's slowest 2.5 m/s a corner needs radius ≥ 2.09 m)");
-  // Until t = 1 the runner runs towards its default 3 m/s: 3²/2.5 = 3.6 m/s², too tight.
+              "corner radius 6 m is too tight at 2.5 m/s (choreography[0].speed, the fastest this run asks for): "
+              "v²/R = 1.04167 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at "
+              "2.5 m/s: radius ≥ 6.25 m (even at the runner's slowest 2.5 m/s a corner needs radius ≥ 6.25 m)");
+  // Until t = 1 the runner runs towards its default 3 m/s: 3²/6.25 = 1.44 m/s², too tight; 3 m/s
+  // needs 9 m.
   expectError(replaced(fromStand, "{time: 0, speed: 4}", "{time: 1, speed: 2.5}"), 10, 24, "actors[0].path.points[1]",
               "at 3 m/s (the default run speed until a key sets one");
+  expectError(replaced(fromStand, "{time: 0, speed: 4}", "{time: 1, speed: 2.5}"), 10, 24, "actors[0].path.points[1]",
+              "v²/R = 1.44 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 3 m/s: "
+              "radius ≥ 9 m, or a run of at most 2.5 m/s for this radius");
+  EXPECT_NO_THROW(load(replaced(replaced(fromStand, "{time: 0, speed: 4}", "{time: 1, speed: 2.5}"),
+                                "corner_radius: 6.25", "corner_radius: 9")));
 }
 
 TEST_F(ShotTest, PathStartTooFarFromTheFirstPoint) {
@@ -706,7 +725,7 @@ TEST_F(ShotTest, HeadingKeyWithAPath) {
 }
 
 TEST_F(ShotTest, HeadingKeysWithoutAPath) {
-  std::string text = replaced(kRunPath, "    path:\n      corner_radius: 6\n      points: [[0, 0], [20, 0], [20, 20]]\n", "");
+  std::string text = replaced(kRunPath, "    path:\n      corner_radius: 16\n      points: [[0, 0], [20, 0], [20, 20]]\n", "");
   const Shot shot = load(replaced(text, "{time: 0, speed: 4}", "{time: 0, speed: 4, heading: 45}"));
   EXPECT_FALSE(shot.actors[0].path);
   EXPECT_NEAR(shot.actors[0].choreography[0].numbers.at("heading"), M_PI / 4, 1e-12);
@@ -733,11 +752,11 @@ TEST_F(ShotTest, NoKeyAfterAStop) {
 
 TEST_F(ShotTest, CanonicalChangesWithPathAndStop) {
   const std::string base = simInputsCanonical(load(kRunPath));
-  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "corner_radius: 6", "corner_radius: 7"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "corner_radius: 16", "corner_radius: 17"))));
   EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0], [20, 21]]"))));
-  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0, 7], [20, 20]]"))));
-  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 6\n",
-                                                   "      corner_radius: 6\n      stop_at_end: false\n"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0, 17], [20, 20]]"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 16\n",
+                                                   "      corner_radius: 16\n      stop_at_end: false\n"))));
   EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8.5, stop: true}"))));
   EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "      - {time: 8, stop: true}\n", ""))));
 }
@@ -748,10 +767,10 @@ TEST_F(ShotTest, CanonicalWithAPathIgnoresRenderOnlyEdits) {
                                           "camera: {type: tracking, actor: bob}\n"
                                           "render: {samples: 64}\n")));
   // Block style, key order and comments inside the path block.
-  EXPECT_EQ(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 6\n      points: [[0, 0], [20, 0], [20, 20]]\n",
+  EXPECT_EQ(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 16\n      points: [[0, 0], [20, 0], [20, 20]]\n",
                                                    "      points:   # the straight, then the bend\n"
                                                    "        - [0, 0]\n        - [20.0, 0]\n        - [20, 20]\n"
-                                                   "      corner_radius: 6.0\n"))));
+                                                   "      corner_radius: 16.0\n"))));
 }
 
 TEST_F(ShotTest, CheckCommandSummarisesARunner) {
@@ -759,7 +778,7 @@ TEST_F(ShotTest, CheckCommandSummarisesARunner) {
   const std::string shot = write("shot.yaml", kRunPath);
   const CommandResult result = runAthletics("check '" + shot + "' --root '" + root_.string() + "'");
   EXPECT_EQ(result.exitCode, 0) << result.errors;
-  EXPECT_NE(result.output.find("\n  bob: run at 4 m/s; path 37.4 m, 1 corner, tightest radius 6 m (holds up to 4.24 m/s);"
+  EXPECT_NE(result.output.find("\n  bob: run at 4 m/s; path 33.1 m, 1 corner, tightest radius 16 m (holds up to 4 m/s);"
                                " stops at 8 s or at the end of the path, whichever comes first\n"),
             std::string::npos)
       << result.output;
