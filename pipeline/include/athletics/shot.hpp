@@ -54,12 +54,13 @@ constexpr double kRunDefaultSpeed = 3.0;         // m/s, desired speed until a k
 // speed the run requests, R >= v^2 / 1.0 (4 m/s: 16 m, 5 m/s: 25 m, 3 m/s: 9 m, 2.5 m/s: 6.25 m).
 // This is the run controller's measured capability, not a physical limit (docs/running.md,
 // round 6): 90° corners from a running start on [[0,0],[20,0],[20,40]], run 3 s beyond the
-// corner, held at 4 m/s with R 12 m (1.33 m/s^2, 0.48 m worst off the path) and R 15 m (1.07),
-// and at 3 m/s with R 12 m (0.75); they fell at 4 m/s with R 10 m (1.6) and R 8 m (2.0, 1.3 s
-// into the corner), at 3 m/s with R 10 m (0.9) and R 8 m (1.12, both about 1 s after the
-// corner), and the turn of R 6 m at 4 m/s (2.67) fell 1.5 s after the corner's start.
-// 1.0 is below every fall measured at 4 m/s but not at 3 m/s, where R 10 m (0.9) fell and
-// R 9 m (1.0) passes this check: the capability is not one v^2/R. Change it with new
+// corner. In the corner itself the runner held at 4 m/s with R 12 m (1.33 m/s^2, 0.48 m worst
+// off the path) and R 15 m (1.07), and fell with R 10 m (1.6) and R 8 m (2.0, 1.3 s into the
+// corner); the turn of R 6 m at 4 m/s (2.67) fell 1.5 s after the corner's start. About
+// 1 s after the corner, back on the straight, it also fell at 4 m/s with R 20 m (0.8) and at
+// 3 m/s with R 10 m (0.9) and R 8 m (1.12); R 12 m at 3 m/s (0.75) held. Path following itself
+// is marginal (a running start on a straight path at 4 m/s fell at 9.6 s), so these late falls
+// do not give one v^2/R; 1.0 is above what the corner itself throws. Change it with new
 // measurements.
 constexpr double kRunMaxLateralAcceleration = 1.0;  // m/s^2
 // How far start.position may be from a path's first point: the runner's pelvis starts up to
