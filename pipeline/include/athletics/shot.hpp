@@ -55,10 +55,10 @@ constexpr double kRunDefaultSpeed = 3.0;         // m/s, desired speed until a k
 // This is the run controller's measured capability, not a physical limit (docs/running.md,
 // round 6): 90° corners from a running start on [[0,0],[20,0],[20,40]], run 3 s beyond the
 // corner. In the corner itself the runner held at 4 m/s with R 12 m (1.33 m/s^2, 0.48 m worst
-// off the path) and R 15 m (1.07), and fell with R 10 m (1.6) and R 8 m (2.0, 1.3 s into the
-// corner); the turn of R 6 m at 4 m/s (2.67) fell 1.5 s after the corner's start. About
-// 1 s after the corner, back on the straight, it also fell at 4 m/s with R 20 m (0.8) and at
-// 3 m/s with R 10 m (0.9) and R 8 m (1.12); R 12 m at 3 m/s (0.75) held. Path following itself
+// off the path) and R 15 m (1.07), and fell with R 10 m (1.6) and R 8 m (2.0, 1.9 s into the
+// corner); the turn of R 6 m at 4 m/s (2.67) fell 1.5 s after the corner's start. 1-2 s
+// after the corner, back on the straight, it also fell at 4 m/s with R 20 m (0.8) and at 3 m/s
+// with R 10 m (0.9) and R 8 m (1.12); at 3 m/s R 12, 15 and 20 m (0.75-0.45) held. Path following itself
 // is marginal (a running start on a straight path at 4 m/s fell at 9.6 s), so these late falls
 // do not give one v^2/R; 1.0 is above what the corner itself throws. Change it with new
 // measurements.
