@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Print selected channels of a run cache every S seconds between T0 and T1.
-usage: trace.py CACHE.h5 T0 T1 S"""
-import csv, io, subprocess, sys, math
+usage: trace.py CACHE.h5 T0 T1 S   (EXE: the athletics binary, default build-run/bin/athletics)"""
+import csv, io, os, subprocess, sys, math
 cache, t0, t1, every = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
-exe = 'build-run/bin/athletics'
+exe = os.environ.get("EXE", "build-run/bin/athletics")
 chan = ['actors/man/state', 'actors/man/com_velocity', 'actors/man/com', 'actors/man/contact_force',
         'actors/man/joints/hip_l/angle', 'actors/man/joints/hip_r/angle', 'actors/man/joints/knee_l/angle',
         'actors/man/joints/knee_r/angle', 'actors/man/joints/ankle_l/angle', 'actors/man/joints/ankle_r/angle',

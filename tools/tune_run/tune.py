@@ -19,9 +19,12 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_MEAN_FROM (1.0)       s: the mean speed is taken from this time on
   TUNE_STANDING              start from a stand (start.speed 0) instead of already running
   TUNE_PATH                  run along a path, its points as JSON/YAML, e.g. "[[0, 0], [20, 0], [20, 30]]"
-  TUNE_CORNER (6)            its corner radius, m (the lateral measure below is the distance off it)
+  TUNE_CORNER (6)            its corner radius, m (the lateral measure below is the distance off it; `athletics
+                             check`, which `sim` runs, rejects corners beyond 1 m/s^2: R >= v^2/1)
   TUNE_LATERAL_WEIGHT (0)    score -= this x mean |vy| (with TUNE_PATH: mean distance off it) x time
-  TUNE_KEYS                  more speed keys after the first, JSON [[time, speed, ramp], ...] (a speed change)
+  TUNE_KEYS                  more speed keys after the first, JSON [[time, speed, ramp], ...] (a speed change;
+                             its trial has no speed error term)
+  TUNE_KEYS_SPEED            only the trial at this speed gets TUNE_KEYS (the others run straight)
   TUNE_STOP                  a stop key at this time; the score is then time without a fall
                              - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
   TUNE_STOP_WEIGHT (2)       that w
@@ -144,13 +147,18 @@ def path_distance(points, radius, x, y):
         ends.append(t2)
     return min(best, segment(ends[-1], points[-1]))
 
+def keyed_trial(speed):
+    """Whether the trial at this speed gets TUNE_KEYS (all of them, or only TUNE_KEYS_SPEED's)."""
+    only = os.environ.get('TUNE_KEYS_SPEED')
+    return bool(os.environ.get('TUNE_KEYS')) and (not only or abs(float(only) - speed) < 1e-9)
+
 def trial(exe, tmp, text, speed, seconds):
     root = make_root(tmp, text)
     shot = os.path.join(tmp, 'shot.yaml')
     text_shot = SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed)
     if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
-    if os.environ.get('TUNE_KEYS'):  # more speed keys, JSON [[time, speed, ramp], ...]
+    if keyed_trial(speed):  # more speed keys, JSON [[time, speed, ramp], ...]
         extra = ''.join('\n      - {time: %s, speed: %s, heading: 0, ramp: %s}' % tuple(k) for k in json.loads(os.environ['TUNE_KEYS']))
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}' + extra, 1)
     if os.environ.get('TUNE_PATH'):  # a path (its points, JSON) instead of a fixed heading
@@ -201,6 +209,7 @@ def score(exe, tmp, text, speeds, seconds):
             continue
         T, mean = trial(exe, tmp, text, v, seconds)
         err = abs(mean - v) / v if T > float(os.environ.get('TUNE_MEAN_FROM', '1.0')) else 1.0
+        if keyed_trial(v): err = 0.0  # a speed change: no one speed to hold
         total += T - float(os.environ.get('TUNE_SPEED_WEIGHT', '0.5')) * err * T
         total -= float(os.environ.get('TUNE_LATERAL_WEIGHT', '0')) * last_sideways * T  # m/s sideways: drift
         detail.append({'speed': v, 'time': round(T, 3), 'mean_vx': round(mean, 3), 'mean_abs_vy': round(last_sideways, 3)})
