@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Run a candidate run.yaml through a suite of scenarios and print a pass/fail table.
+
+One trial says little about this runner: its gait is chaotic, and a constant that helps one
+scenario often breaks another (docs/running.md, round 6: five path settings against five path
+scenarios, none holding everywhere). This evaluates a set of constants over the scenarios the
+acceptance tests and the shots use, each through tune.py's trial (so the same shot, ground and
+private project root), and prints for each: how long it ran, its measure, and whether it holds.
+
+usage: suite.py [--yaml run.yaml] [--set KEY=VALUE ...] [--only NAME,NAME] [--jobs 2]
+                [--exe build-run/bin/athletics]
+KEY may name a by_speed entry's constant as vSPEED:KEY (tune.py). Exit code 0 whatever holds.
+
+Scenarios (speed m/s, seconds; "holds" = no fall to the end and the criterion):
+  speed_2.5 … speed_5.0   running start, straight, 20 s: mean vx over the last 10 s within 3 %
+  stand_path_3, _4        from a stand onto a straight path, 20 s: within 3 % over the last 10 s
+  run_path_4              running start onto a straight path, 20 s: no fall
+  corner_4_r16, corner_3_r9, corner_5_r25   90° corners at check's limit (1 m/s²), running start, to 3 s past the corner
+  change_3_5_3            3 -> 5 -> 3 m/s, 2 s ramps at 4 s and 10 s, 16 s: no fall
+  stop_3                  3 m/s, a stop key at 2 s, 11 s: ends in the stand behaviour, under 0.1 m/s over the last 2 s
+"""
+import argparse, math, os, subprocess, sys
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import tune
+
+
+def corner(speed, radius, leg):
+    env = dict(TUNE_PATH='[[0, 0], [%g, 0], [%g, %g]]' % (leg, leg, 2 * leg), TUNE_CORNER=str(radius))
+    return speed, (leg - radius + math.pi * radius / 2) / speed + 3, env
+
+
+SCENARIOS = []
+for v in (2.5, 3.0, 4.0, 5.0):
+    SCENARIOS.append(('speed_%g' % v, v, 20, dict(TUNE_MEAN_FROM='10'), 'speed'))
+for v in (3.0, 4.0):
+    SCENARIOS.append(('stand_path_%g' % v, v, 20, dict(TUNE_MEAN_FROM='10', TUNE_STANDING='1', TUNE_PATH='[[0, 0], [300, 0]]'), 'speed'))
+SCENARIOS.append(('run_path_4', 4.0, 20, dict(TUNE_PATH='[[0, 0], [300, 0]]'), 'time'))
+for name, (v, secs, env) in (('corner_4_r16', corner(4.0, 16, 20)), ('corner_3_r9', corner(3.0, 9, 20)), ('corner_5_r25', corner(5.0, 25, 40))):
+    SCENARIOS.append((name, v, secs, env, 'time'))
+SCENARIOS.append(('change_3_5_3', 3.0, 16, dict(TUNE_KEYS='[[4, 5.0, 2], [10, 3.0, 2]]'), 'time'))
+SCENARIOS.append(('stop_3', 3.0, 11, dict(TUNE_STOP='2'), 'stop'))
+
+
+def run_one(exe, text, scenario):
+    """One scenario in a child process (tune.trial reads its settings from the environment)."""
+    name, speed, seconds, env, kind = scenario
+    code = ('import os, sys, tempfile; sys.path.insert(0, %r); import tune\n'
+            'r = tune.trial(%r, tempfile.mkdtemp(prefix="suite_"), sys.stdin.read(), %r, %r)\n'
+            'print(*r, getattr(tune, "last_sideways_max", 0.0))') % (HERE, exe, speed, float(seconds))
+    child_env = dict(os.environ, TUNE_NICE=os.environ.get('TUNE_NICE', '0'), **env)
+    out = subprocess.run([sys.executable, '-c', code], input=text, capture_output=True, text=True, env=child_env).stdout.split()
+    values = [float(x) for x in out] if out else [0.0, 0.0, 0.0]
+    end = int(seconds * 24 + 0.5) / 24  # the shot's last frame
+    ran = values[0] >= end - 0.01
+    if kind == 'stop':
+        still, standing = values[1], values[2]
+        holds = ran and standing > 0 and still < 0.1
+        measure = 'last 2 s %.2f m/s, %s' % (still, 'stand' if standing > 0 else 'running')
+    elif kind == 'speed':
+        holds = ran and abs(values[1] - speed) <= 0.03 * speed
+        measure = 'mean %.3f m/s' % values[1]
+    else:
+        holds = ran
+        measure = 'worst %.2f m off the path' % values[2] if 'TUNE_PATH' in env else ''
+    return name, values[0], end, holds, measure
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--yaml', default=os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))
+    ap.add_argument('--set', nargs='*', default=[])
+    ap.add_argument('--only', default='')
+    ap.add_argument('--jobs', type=int, default=2)
+    ap.add_argument('--exe', default=os.path.join(tune.ROOT, 'build-run/bin/athletics'))
+    a = ap.parse_args()
+    text = tune.read_yaml(a.yaml)
+    for kv in a.set:
+        key, value = kv.split('=')
+        text = tune.set_value(text, key, float(value))
+    chosen = [s for s in SCENARIOS if not a.only or s[0] in a.only.split(',')]
+    held = 0
+    with ThreadPoolExecutor(a.jobs) as pool:
+        for name, time, end, holds, measure in pool.map(lambda s: run_one(a.exe, text, s), chosen):
+            held += holds
+            print('%-14s %6.2f of %5.2f s  %-6s %s' % (name, time, end, 'holds' if holds else 'FALLS' if time < end - 0.01 else 'misses', measure), flush=True)
+    print('%d of %d hold' % (held, len(chosen)))
+
+
+if __name__ == '__main__':
+    main()
