@@ -135,7 +135,7 @@ TEST_P(Models, MeshesAreClosedOrientedAndDetailed) {
                                     "shank_r", "upper_arm_l", "upper_arm_r"};
   for (const auto& s : m.segments) {
     EXPECT_EQ(checkClosedAndOriented(s.mesh), "") << s.name;
-    if (major.count(s.name)) EXPECT_GE(s.mesh.triangles.size(), 2000u) << s.name;
+    if (major.count(s.name)) { EXPECT_GE(s.mesh.triangles.size(), 2000u) << s.name; }
   }
 }
 
@@ -170,8 +170,8 @@ TEST_P(Models, SegmentAndDofCounts) {
       EXPECT_GT(d["kp"].as<double>(), 0);
       EXPECT_GT(d["kd"].as<double>(), 0);
     }
-    if (axes.size() == 2) EXPECT_EQ(dot(axes[0], axes[1]), 0) << joint;
-    if (axes.size() == 3) EXPECT_EQ(cross(axes[0], axes[1]), axes[2]) << joint;
+    if (axes.size() == 2) { EXPECT_EQ(dot(axes[0], axes[1]), 0) << joint; }
+    if (axes.size() == 3) { EXPECT_EQ(cross(axes[0], axes[1]), axes[2]) << joint; }
   }
   EXPECT_EQ(dofs, 30);
 }

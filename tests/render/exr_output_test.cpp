@@ -137,8 +137,9 @@ TEST(ExrOutput, FramesOpenInOiiotoolAndExrheader) {
                               "N.Y (float)", "N.Z (float)", "P.X (float)", "P.Y (float)", "P.Z (float)"})
     EXPECT_NE(text.find(channel), std::string::npos) << channel << " missing from:\n" << text;
   EXPECT_NE(text.find("athletics/frame: 12"), std::string::npos) << text;
-  if (std::system("command -v exrheader >/dev/null 2>&1") == 0)
+  if (std::system("command -v exrheader >/dev/null 2>&1") == 0) {
     EXPECT_EQ(std::system(("exrheader '" + frame + "' >/dev/null 2>&1").c_str()), 0);
+  }
 }
 
 TEST(ExrOutput, AnUnwritableTargetIsARunError) {

@@ -118,8 +118,9 @@ TEST_P(HumanSystem, InitialStateHasTheFeetOnTheGround) {
       auto [it, inserted] = lowestPerFoot.emplace(contact.segment, z);
       if (!inserted) it->second = std::min(it->second, z);
       // Heel and ball spheres both carry weight: the foot is flat within 3 mm.
-      if (contact.name.find("heel") != std::string::npos || contact.name.find("ball") != std::string::npos)
+      if (contact.name.find("heel") != std::string::npos || contact.name.find("ball") != std::string::npos) {
         EXPECT_LT(z, 0.003) << contact.name;
+      }
     }
   }
   // Pressed a few mm into the compliant ground, as far as the body's weight presses it.
@@ -224,7 +225,7 @@ TEST_P(HumanSystem, SignConventions) {
     const Vec3 heel(-0.03, toe->center[1], 0.02);
     EXPECT_GT(built.station(state, "foot_l", heel)[2] - built.station(reference, "foot_l", heel)[2], 0.005);
   }
-  if (GetParam() == "man") EXPECT_LT(moved("toe_l_pitch", 0.5, "toes_l").norm(), 1e-12);  // rotates about its own origin
+  if (GetParam() == "man") { EXPECT_LT(moved("toe_l_pitch", 0.5, "toes_l").norm(), 1e-12); }  // rotates about its own origin
 }
 
 TEST_P(HumanSystem, DisturbanceOnlyDuringItsWindow) {
@@ -255,7 +256,7 @@ TEST_P(HumanSystem, ContactForcesAtRestCarryTheWeightThroughTheFeet) {
   for (std::size_t c = 0; c < forces.size(); ++c) {
     total += forces[c];
     const bool isFoot = std::count(actor.footSegments.begin(), actor.footSegments.end(), actor.contacts[c].segment) > 0;
-    if (!isFoot) EXPECT_EQ(forces[c].norm(), 0.0) << actor.contacts[c].name;
+    if (!isFoot) { EXPECT_EQ(forces[c].norm(), 0.0) << actor.contacts[c].name; }
     EXPECT_GE(forces[c][2], 0.0) << actor.contacts[c].name;
   }
   const double weight = actor.mass * 9.80665;

@@ -125,11 +125,11 @@ TEST_F(Simulation, RecordingShapes) {
     EXPECT_LT(s, static_cast<int32_t>(actor.stateNames.size()));
   }
   for (std::size_t e = 0; e < actor.events.size(); ++e) {
-    if (e > 0) EXPECT_LE(actor.events[e - 1].time, actor.events[e].time);
+    if (e > 0) { EXPECT_LE(actor.events[e - 1].time, actor.events[e].time); }
     EXPECT_NE(std::find(actor.stateNames.begin(), actor.stateNames.end(), actor.events[e].from), actor.stateNames.end());
     EXPECT_NE(std::find(actor.stateNames.begin(), actor.stateNames.end(), actor.events[e].to), actor.stateNames.end());
     EXPECT_NE(actor.events[e].from, actor.events[e].to);
-    if (e > 0) EXPECT_EQ(actor.events[e - 1].to, actor.events[e].from);
+    if (e > 0) { EXPECT_EQ(actor.events[e - 1].to, actor.events[e].from); }
     EXPECT_GE(actor.events[e].time, 0);
     EXPECT_LE(actor.events[e].time, recording.time.back() + 1e-9);
   }

@@ -28,7 +28,9 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_STOP                  a stop key at this time; the score is then time without a fall
                              - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
   TUNE_STOP_WEIGHT (2)       that w
-  TUNE_GROUND_STIFFNESS, TUNE_GROUND_DISSIPATION  the ground (1e6 Pa, 1 s/m)"""
+  TUNE_GROUND_STIFFNESS, TUNE_GROUND_DISSIPATION  the ground (1e6 Pa, 1 s/m)
+  TUNE_SUITE                 instead of all that: score these scenarios of suite.py (names, comma-separated), each
+                             its time run / its length, + 1 if it holds (cmaes.py's --speeds/--seconds unused)"""
 import argparse, csv, io, json, math, os, re, shutil, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -199,6 +201,14 @@ def trial(exe, tmp, text, speed, seconds):
     return T, mean
 
 def score(exe, tmp, text, speeds, seconds):
+    if os.environ.get('TUNE_SUITE'):  # scenarios of suite.py: each scores its share of the time run, + 1 if it holds
+        import suite
+        total, detail = 0.0, []
+        for scenario in [s for s in suite.SCENARIOS if s[0] in os.environ['TUNE_SUITE'].split(',')]:
+            name, time, end, holds, measure = suite.run_one(exe, text, scenario)
+            total += time / end + (1.0 if holds else 0.0)
+            detail.append({'scenario': name, 'time': round(time, 3), 'holds': bool(holds)})
+        return total, detail
     total, detail = 0.0, []
     for v in speeds:
         if os.environ.get('TUNE_STOP'):  # time without a fall, stillness at the end, ending in 'stand' (weight TUNE_STOP_WEIGHT)
