@@ -782,6 +782,12 @@ TEST_F(ShotTest, CheckCommandSummarisesARunner) {
                                " stops at 8 s or at the end of the path, whichever comes first\n"),
             std::string::npos)
       << result.output;
+  // A wide corner would hold faster than the runner runs: the summary says the top speed.
+  const std::string wide = write("wide.yaml", replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [40, 0], [40, 40]]"),
+                                                       "corner_radius: 16", "corner_radius: 36"));
+  const CommandResult wideResult = runAthletics("check '" + wide + "' --root '" + root_.string() + "'");
+  EXPECT_EQ(wideResult.exitCode, 0) << wideResult.errors;
+  EXPECT_NE(wideResult.output.find("tightest radius 36 m (holds up to 5 m/s)"), std::string::npos) << wideResult.output;
 }
 
 }  // namespace
