@@ -58,10 +58,10 @@ constexpr double kRunDefaultSpeed = 3.0;         // m/s, desired speed until a k
 // off the path) and R 15 m (1.07), and fell with R 10 m (1.6) and R 8 m (2.0, 1.9 s into the
 // corner); the turn of R 6 m at 4 m/s (2.67) fell 1.5 s after the corner's start. 1-2 s
 // after the corner, back on the straight, it also fell at 4 m/s with R 20 m (0.8) and at 3 m/s
-// with R 10 m (0.9) and R 8 m (1.12); at 3 m/s R 12, 15 and 20 m (0.75-0.45) held. Path following itself
-// is marginal (a running start on a straight path at 4 m/s fell at 9.6 s), so these late falls
-// do not give one v^2/R; 1.0 is above what the corner itself throws. Change it with new
-// measurements.
+// with R 10 m (0.9) and R 8 m (1.12); at 3 m/s R 12, 15 and 20 m (0.75-0.45) held. Path
+// following itself is marginal (a running start on a straight path at 4 m/s fell at 9.6 s, and
+// corners at 0.5-1 m/s^2 fell 1-2 s after their end), so these late falls do not give one v^2/R;
+// 1.0 keeps out what the corner itself throws. Change it with new measurements.
 constexpr double kRunMaxLateralAcceleration = 1.0;  // m/s^2
 // How far start.position may be from a path's first point: the runner's pelvis starts up to
 // this far off the path and steers onto it.
