@@ -600,16 +600,13 @@ void RunController::computeTargets(const SimTK::State& state) {
     // The stop's walking steps begin: the heel to the capture point (capturePlacement).
     if (stopping_ && Vec2(velocity[0], velocity[1]).norm() < p_.stopFinalSpeed) hh[0] = capturePlacement(velocity[0], com.position[2]);
     hh[1] -= side[a] * p_.lateralOffset;
-    const Vec3 ankleH(hh[0] + heelBehindAnkle_, hh[1], 0);
-    const double L = p_.legLengthTouchdown;
-    const double z = std::sqrt(std::max(0.01 * L * L, L * L - ankleH[0] * ankleH[0] - ankleH[1] * ankleH[1]));
     // In the pelvis frame of the desired attitude, not the actual one: tying the swing leg to
     // the actual pitch feeds back positively in flight (the leg flexes as the body pitches
     // forward, which pitches the body further forward).
     // (placement_actual_attitude blends in the actual pitch: 1 puts the foot where equations
     // 2–3 ask in the world, as the paper's "projected onto the ground plane" reads.)
     const double placementPitch = (1 - p_.placementActualAttitude) * p_.bodyPitch + p_.placementActualAttitude * pelvisPitch;
-    const LegPose pose = legInverseKinematics(ankleH - Vec3(0, 0, z), placementPitch);
+    const LegPose pose = footPose(hh, p_.legLengthTouchdown, placementPitch);
     target_[A.hipPitch] = pose.hipPitch;
     if (A.hipRoll >= 0) target_[A.hipRoll] = pose.hipRoll;
     if (A.hipYaw >= 0) target_[A.hipYaw] = 0;
@@ -694,10 +691,7 @@ void RunController::computeTargets(const SimTK::State& state) {
                              : Vec2(capturePlacement(velocity[0], com.position[2]), 0);
     // Sideways, a walking step also steps towards the capture point of the sideways fall.
     hh[1] += p_.stepLateralCapture * velocity[1] * std::sqrt(com.position[2] / kGravity) - side[idle] * p_.lateralOffset;
-    const Vec3 ankleH(hh[0] + heelBehindAnkle_, hh[1], 0);
-    const double L = p_.stepLegLength;
-    const double z = std::sqrt(std::max(0.01 * L * L, L * L - ankleH[0] * ankleH[0] - ankleH[1] * ankleH[1]));
-    const LegPose pose = legInverseKinematics(ankleH - Vec3(0, 0, z), pelvisPitch);
+    const LegPose pose = footPose(hh, p_.stepLegLength, pelvisPitch);
     target_[I.hipPitch] = pose.hipPitch;
     if (I.hipRoll >= 0) target_[I.hipRoll] = pose.hipRoll;
     // The foot stays up (knee folded) until it may come down: in the start once the left foot
@@ -726,6 +720,15 @@ double RunController::capturePlacement(double forwardSpeed, double comHeight) co
   // al. 2006): a stiff leg there brings the body to rest over the foot. Within a reach the
   // friction can hold; a faster body takes more steps.
   return std::min(p_.stopCaptureGain * forwardSpeed * std::sqrt(comHeight / kGravity), p_.stopMaxReach);
+}
+
+RunController::LegPose RunController::footPose(const Vec2& heelFromHip, double legLength, double pitch) const {
+  // The heel at heelFromHip (heading frame, on the ground plane) with the hip-to-ankle distance
+  // legLength fixes the ankle's height below the hip (z_hh of equations 2–3).
+  const Vec3 ankle(heelFromHip[0] + heelBehindAnkle_, heelFromHip[1], 0);
+  const double L = legLength;
+  const double z = std::sqrt(std::max(0.01 * L * L, L * L - ankle[0] * ankle[0] - ankle[1] * ankle[1]));
+  return legInverseKinematics(ankle - Vec3(0, 0, z), pitch);
 }
 
 RunController::LegPose RunController::legInverseKinematics(const Vec3& hipToAnkle, double pitch) const {

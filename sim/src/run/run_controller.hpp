@@ -182,6 +182,7 @@ class RunController : public ActorController {
   // pelvis pitched by `pitch` (rad): two-link inverse kinematics.
   struct LegPose { double hipPitch, hipRoll, knee; };
   LegPose legInverseKinematics(const SimTK::Vec3& hipToAnkle, double pitch) const;
+  LegPose footPose(const SimTK::Vec2& heelFromHip, double legLength, double pitch) const;  // heel placed, leg length fixed
   void runCommand(const SimTK::State& state, std::vector<ServoCommand>& commands) const;  // the runner's own
   double ankleAheadOfCom(const SimTK::State& state, int leg) const;  // m, along the desired heading
   bool firstStance() const { return standingStart_ && stanceDurations_.empty(); }  // the standing start's first (left) stance
