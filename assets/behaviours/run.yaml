@@ -11,6 +11,15 @@ run:
   # Foot placement at touchdown (equations 2-3)
   speed_integral_gain: 0.1         # 1/s: hip-to-heel offset per m of accumulated speed error (integral; not in the paper)
   speed_integral_limit: 0.15     # m: the integral's share of the placement is clamped to +- this (anti-windup)
+  # A change of speed (a ramp of the shot's speed keys) is paced: until the runner is within
+  # 0.05 m/s of the new speed, the speed asked for stays within speed_lead_max above and
+  # speed_trail_max below the measured one (filtered over 0.3 s), and the stance pitch target
+  # leans by acceleration_lean_gain x atan(a/g), a the rate of that paced speed. Chosen by hand
+  # from 5-trial ensembles (start speed 2.98-3.02, docs/running.md round 7): 3 -> 4 -> 3 m/s
+  # held 0/5 unpaced, 5/5 with these; 4 -> 3 m/s 1/5 unpaced, 5/5.
+  speed_lead_max: 10             # m/s (10: off; 0.3-0.8 stalled the runner below the new speed)
+  speed_trail_max: 0.1           # m/s (0.15: 4 -> 3 held 4/5; 0.3: 2/5)
+  acceleration_lean_gain: 0.5    # x atan(a/g) (1: 3/5 in 4 -> 3; 2: 0/5)
   speed_gain: 0.0473595               # k, s: hip-to-heel offset per m/s of speed error
   pitch_placement_gain: 0.0      # m/rad: heel further forward by this x (pelvis pitch error + 0.1 s x pitch rate)
   placement_actual_attitude: 0.226339   # 0-1: swing-leg IK in the desired (0) or actual (1) pelvis pitch frame

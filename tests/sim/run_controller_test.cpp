@@ -48,6 +48,22 @@ TEST(RunCurveLean, LeansIntoTheCurveLikeABalancedPointMass) {
   EXPECT_EQ(curveLean(4.0, 0.0), 0.0);
 }
 
+TEST(RunAccelerationLean, LeansLikeAPointMassItsGroundForceAccelerates) {
+  // 1 m/s² forward: the ground force tilts atan(1/9.807) = 5.8° forward; braking leans back.
+  EXPECT_NEAR(accelerationLean(1.0) * 180 / M_PI, 5.82, 0.01);
+  EXPECT_NEAR(accelerationLean(-1.0), -accelerationLean(1.0), 1e-12);
+  EXPECT_EQ(accelerationLean(0.0), 0.0);
+}
+
+TEST(RunPacing, AsksForNoMoreThanTheLeadAboveAndTheTrailBelowTheMeasuredSpeed) {
+  // Slowing from 4 to 3 m/s with a 0.1 m/s trail: the runner at 3.8 is asked for 3.7, not 3.
+  EXPECT_DOUBLE_EQ(pacedSpeed(3.0, 3.8, 10.0, 0.1), 3.7);
+  // Speeding up with a 0.5 m/s lead: at 3.2, 3.7 is asked for, not 5.
+  EXPECT_DOUBLE_EQ(pacedSpeed(5.0, 3.2, 0.5, 0.1), 3.7);
+  // Within the bounds the shot's speed is asked for as it is.
+  EXPECT_DOUBLE_EQ(pacedSpeed(3.05, 3.0, 0.5, 0.1), 3.05);
+}
+
 TEST(RunParameters, ReadsTheDataFileInDegrees) {
   const RunParameters p = loadRunParameters(std::string(ATHLETICS_SOURCE_DIR) + "/assets/behaviours/run.yaml");
   EXPECT_GT(p.legLengthTouchdown, 0.7);

@@ -38,6 +38,9 @@ const std::vector<RunField>& runFields() {
     {"speed_gain", &RunParameters::speedGain, false},
     {"speed_integral_gain", &RunParameters::speedIntegralGain, false},
     {"speed_integral_limit", &RunParameters::speedIntegralLimit, false},
+    {"speed_lead_max", &RunParameters::speedLeadMax, false},
+    {"speed_trail_max", &RunParameters::speedTrailMax, false},
+    {"acceleration_lean_gain", &RunParameters::accelerationLeanGain, false},
     {"pitch_placement_gain", &RunParameters::pitchPlacementGain, false},
     {"placement_actual_attitude", &RunParameters::placementActualAttitude, false},
     {"leg_length_touchdown", &RunParameters::legLengthTouchdown, false},
@@ -229,6 +232,12 @@ double curveLean(double speed, double curvature) {
   return -std::atan(speed * speed * curvature / kGravity);
 }
 
+double accelerationLean(double acceleration) { return std::atan(acceleration / kGravity); }
+
+double pacedSpeed(double asked, double measured, double lead, double trail) {
+  return std::clamp(asked, measured - trail, measured + lead);
+}
+
 void RunController::Filtered::step(double target, double t, double omega) {
   // Advance to t along the current segment, then choose the acceleration of a critically
   // damped follower for the next segment (held constant until the next step).
@@ -248,6 +257,7 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
       p_(schedule_.base),
       stand_(actor, matter, std::move(standParameters)) {
   p_ = schedule_.at(desiredSpeed(0));
+  forwardSpeedFiltered_ = actor.actor->startSpeed;
   const char* sides[2] = {"l", "r"};
   for (int s = 0; s < 2; ++s) {
     const std::string side = sides[s];
@@ -355,17 +365,40 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
   }
 }
 
-double RunController::desiredSpeed(double t) const {
+double RunController::choreographySpeed(double t) const {
   double speed = actor_.actor->startSpeed > 0 ? actor_.actor->startSpeed : 3.0;
   for (const ChoreographyKey& key : actor_.actor->choreography) {
     const auto v = key.numbers.find("speed");
     if (v == key.numbers.end() || key.time > t) continue;
     speed = SmoothTransition{key.time, key.ramp, speed, v->second}.value(t);
   }
+  return speed;
+}
+
+double RunController::desiredSpeed(double t) const {
+  double speed = choreographySpeed(t);
+  // A change of speed is paced (a reference governor, governSpeed()): while it lasts, the
+  // speed asked for stays within speed_lead_max above and speed_trail_max below the measured
+  // one, so equation 2 and the speed integral never ask for more than the runner follows, and
+  // the by_speed constants, scheduled on this speed, stay those of the gait it runs.
+  if (pacing_) speed = pacedSpeed(speed, forwardSpeedFiltered_, p_.speedLeadMax, p_.speedTrailMax);
   if (standingStart_)  // from a stand: 0 until the first step, then a ramp up
     speed = std::min(speed, firstStepTime_ < 0 ? 0.0 : schedule_.base.startAcceleration * (t - firstStepTime_));
   if (stopping_) speed = std::min(speed, std::max(0.0, stopFromSpeed_ - p_.stopDeceleration * (t - stopStart_)));
   return speed;
+}
+
+void RunController::governSpeed(double forwardSpeed, double dt) {
+  constexpr double kFilterTime = 0.3;  // s, about a stride: the ripple within it is not a change of speed
+  forwardSpeedFiltered_ += (forwardSpeed - forwardSpeedFiltered_) * std::min(1.0, dt / kFilterTime);
+  // Pacing starts with a ramp of the shot's speed keys and lasts until the runner has come
+  // within 0.05 m/s of the speed asked for after it; a standing start's ramp up and the stop
+  // have their own ramps and are not paced. At a steady speed nothing here acts.
+  const double t = lastUpdate_;
+  const double target = choreographySpeed(t);
+  if (stopping_ || handoverTime_ >= 0) pacing_ = false;
+  else if (choreographySpeed(std::max(0.0, t - 0.01)) != target) pacing_ = true;  // (before 0 it is the start speed, not a ramp)
+  else if (std::abs(target - forwardSpeedFiltered_) < 0.05) pacing_ = false;
 }
 
 void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com) {
@@ -528,7 +561,7 @@ void RunController::runCommand(const SimTK::State& state, std::vector<ServoComma
     };
     // The stop's walking steps brake: the ground force behind the COM pitches the body
     // forward, so their pitch target leans back (stop_body_pitch).
-    const double pitchTarget = finalStep_ ? p_.stopBodyPitch : p_.bodyPitch - stancePitchOffset_;
+    const double pitchTarget = finalStep_ ? p_.stopBodyPitch : p_.bodyPitch - stancePitchOffset_ + accelerationLean_;
     blend(leg.hipPitch, q(leg.hipPitch) + (tilt[0] - pitchTarget), u(leg.hipPitch) + rate[1]);
     blend(leg.hipRoll, q(leg.hipRoll) + (tilt[1] - desiredRoll_.at(t)), u(leg.hipRoll) + rate[0]);
     blend(leg.hipYaw, q(leg.hipYaw) - wrapAngle(tilt[2]), u(leg.hipYaw) - rate[2]);
@@ -770,6 +803,23 @@ void RunController::update(const SimTK::State& state) {
   {
     const Rotation headingFromWorld(-desiredHeading(t), ZAxis);
     const double forward = (headingFromWorld * com.velocity)[0];
+    governSpeed(forward, dt);
+    // Lean into a paced change of speed as into a curve: a point mass accelerating at a needs
+    // its ground force tilted by atan(a/g) (the pitch counterpart of roll_gain's lean into
+    // curves), a being the rate of the paced speed asked for (braking: a lean back).
+    if (dt > 0) {
+      const double reference = desiredSpeed(t);
+      if (lastReference_ >= 0) referenceRate_ += ((reference - lastReference_) / dt - referenceRate_) * std::min(1.0, dt / 0.1);
+      lastReference_ = reference;
+    }
+    accelerationLean_ = pacing_ ? p_.accelerationLeanGain * accelerationLean(referenceRate_) : 0.0;
+    // While a change of speed is paced, a change of the speed integral's gain between the
+    // by_speed sets rescales the integral so that its share of the placement (gain × integral,
+    // m) is kept, not multiplied by the new gain (measured: 3 -> 4 -> 3 m/s held 3/5 without
+    // this, 5/5 with it). A standing start's ramp, tuned without it, is not paced.
+    if (pacing_ && p_.speedIntegralGain != integralGain_ && p_.speedIntegralGain > 0 && integralGain_ > 0)
+      speedErrorIntegral_ *= integralGain_ / p_.speedIntegralGain;
+    integralGain_ = p_.speedIntegralGain;
     if (!stopping_) speedErrorIntegral_ += (forward - desiredSpeed(t)) * dt;
     if (p_.speedIntegralGain > 0)  // anti-windup: no more than the offset's clamp
       speedErrorIntegral_ = std::clamp(speedErrorIntegral_, -p_.speedIntegralLimit / p_.speedIntegralGain, p_.speedIntegralLimit / p_.speedIntegralGain);

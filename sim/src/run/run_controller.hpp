@@ -26,6 +26,9 @@ struct RunParameters {
   double speedGain = 0.06;           // k, s: hip-to-heel offset per m/s of speed error
   double speedIntegralLimit = 0.15;  // m, the integral's share of the placement is clamped to ± this (anti-windup)
   double speedIntegralGain = 0;      // 1/s: hip-to-heel offset per m of accumulated speed error (∫(ẋ − ẋd) dt), not in the paper
+  double speedLeadMax = 10;          // m/s: while a change of speed is paced, the speed asked for is at most this above the measured one (10: off)
+  double speedTrailMax = 10;         // m/s: ... and at most this below it (10: off)
+  double accelerationLeanGain = 0;   // × atan(a/g), a the rate of the paced speed asked for: the stance pitch target leans into it
   double pitchPlacementGain = 0;     // m per rad of pelvis pitch error (+0.1 s x pitch rate): land further forward when pitching forward
   double placementActualAttitude = 0;// 0–1: the swing leg's IK in the desired (0) or actual (1) pelvis pitch frame
   double legLengthTouchdown = 0.84;  // m, hip to ankle at touchdown (gives z_hh)
@@ -144,6 +147,14 @@ double pathSteeringHeading(double pathHeading, double lateralError, double looka
 // curve of signed curvature κ (> 0 turns left) at speed v: tan φ = v²κ/g, into the curve.
 double curveLean(double speed, double curvature);
 
+// The pitch (rad, > 0 leans forward) of a point mass whose ground force accelerates it at a
+// (m/s², along the heading) without turning it: tan θ = a/g (braking, a < 0: a lean back).
+double accelerationLean(double acceleration);
+
+// A paced change of speed: the speed asked for, kept within `lead` above and `trail` below the
+// measured speed (a reference governor).
+double pacedSpeed(double asked, double measured, double lead, double trail);
+
 // Equations 2–3: the desired hip-to-heel offset on the ground at touchdown, m, world axes.
 // ts: expected stance time (s); velocity, desired: m/s on the ground plane; heading θ (rad);
 // footLength l_f (m, heel to ball); k (s).
@@ -192,6 +203,8 @@ class RunController : public ActorController {
   void computeTargets(const SimTK::State& state);
   void upperBodyTargets(const SimTK::State& state);  // computeTargets(): arms (equation 6), trunk, head
   double desiredSpeed(double t) const;
+  double choreographySpeed(double t) const;  // m/s, the shot's speed keys (ramped), before the governor, start and stop
+  void governSpeed(double forwardSpeed, double dt);  // update(): filters the speed, starts and ends the pacing of a change
   double desiredHeading(double t) const;
   void followPath(const SimTK::State& state);  // update(): the heading and lean from the path
   void checkStop(const SimTK::State& state, const CenterOfMass& com);  // update(): start stopping, hand over to stand
@@ -234,6 +247,11 @@ class RunController : public ActorController {
   double pathS_ = 0;                  // m, arc length of the runner's projection on it
   Filtered pathHeading_;              // rad, desired heading on a path (continuous, unwrapped)
   double speedErrorIntegral_ = 0;     // m, ∫(ẋ − ẋd) dt along the heading
+  double forwardSpeedFiltered_ = 0;   // m/s, the COM's forward speed through a first-order low-pass (a stride's ripple out)
+  double lastReference_ = -1, referenceRate_ = 0;  // m/s, m/s²: desiredSpeed at the last update, its filtered rate
+  double accelerationLean_ = 0;       // rad, acceleration_lean_gain's pitch
+  bool pacing_ = false;               // a change of speed is on: desiredSpeed is bounded around forwardSpeedFiltered_
+  double integralGain_ = 0;           // 1/s, the speed integral's gain at the last update (while pacing, a change rescales the integral)
   double stancePitchOffset_ = 0;      // rad, integral of the touchdown pitch errors (touchdownPitchGain)
   Filtered desiredRoll_;              // rad, lean into the curve (heading frame)
   bool stub_ = false;                 // flight: the swing foot touched the ground behind the COM
