@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <utility>
 
 #include "athletics/errors.hpp"
 #include "athletics/path.hpp"
@@ -62,33 +61,36 @@ TEST(RunAcceptance, NinetyDegreeTurnOfRadiusSixAtFourMetresPerSecond) {
   EXPECT_LT(worst, 0.3);
 }
 
-// The fastest and the slowest 1 s mean forward speed between `from` and `to` (s), m/s.
-std::pair<double, double> windowSpeeds(const SimRecording& run, double from, double to) {
-  double fastest = 0, slowest = 1e9;
+// The fastest 1 s mean forward speed between `from` and `to` (s), m/s.
+double fastestSecond(const SimRecording& run, double from, double to) {
+  double fastest = 0;
   for (std::size_t i = 0; i < run.time.size(); ++i) {
     if (run.time[i] < from || run.time[i] + 1.0 > to) continue;
     double sum = 0;
     int n = 0;
     for (std::size_t j = i; j < run.time.size() && run.time[j] < run.time[i] + 1.0; ++j) sum += run.actors.at(0).comVelocity[3 * j], ++n;
     fastest = std::max(fastest, sum / n);
-    slowest = std::min(slowest, sum / n);
   }
-  return {fastest, slowest};
+  return fastest;
+}
+
+// 3 m/s, up to `top` over 2 s from 4 s, back to 3 over 2 s from 10 s.
+Shot speedChangeShot(const std::string& name, double seconds, double top) {
+  return run_testing::runShot(name, seconds,
+                              "    start: {speed: 3.0}\n"
+                              "    choreography:\n"
+                              "      - {time: 0, speed: 3.0, ramp: 0}\n"
+                              "      - {time: 4, speed: " + std::to_string(top) + ", ramp: 2}\n"
+                              "      - {time: 10, speed: 3.0, ramp: 2}\n");
 }
 
 // Speed 3 → 5 → 3 m/s, ramped, within one shot: no fall, and the change is made: a 1 s mean
 // within 3 % of 5 m/s before the ramp back.
 TEST(RunAcceptance, SpeedChangeFromThreeToFiveAndBack) {
-  const Shot shot = run_testing::runShot("speed_change", 16.0,
-                                         "    start: {speed: 3.0}\n"
-                                         "    choreography:\n"
-                                         "      - {time: 0, speed: 3.0, ramp: 0}\n"
-                                         "      - {time: 4, speed: 5.0, ramp: 2}\n"
-                                         "      - {time: 10, speed: 3.0, ramp: 2}\n");
   bool fell = false;
-  const SimRecording run = runOrReport(shot, fell);
+  const SimRecording run = runOrReport(speedChangeShot("speed_change", 16.0, 5.0), fell);
   EXPECT_FALSE(fell);
-  const double fastest = windowSpeeds(run, 4.0, 10.0).first;
+  const double fastest = fastestSecond(run, 4.0, 10.0);
   std::printf("[ change   ] 3 -> 5 -> 3 m/s: fastest 1 s mean %.3f m/s (%s)\n", fastest, fell ? "fell" : "no fall");
   EXPECT_GT(fastest, 0.97 * 5.0);
 }
@@ -96,21 +98,15 @@ TEST(RunAcceptance, SpeedChangeFromThreeToFiveAndBack) {
 // Speed 3 → 4 → 3 m/s (docs/running.md, round 7: the change is paced): no fall, a 1 s mean
 // within 3 % of 4 m/s before the ramp back, and back within 3 % of 3 m/s over the last 3 s.
 TEST(RunAcceptance, SpeedChangeFromThreeToFourAndBack) {
-  const Shot shot = run_testing::runShot("speed_change_4", 22.0,
-                                         "    start: {speed: 3.0}\n"
-                                         "    choreography:\n"
-                                         "      - {time: 0, speed: 3.0, ramp: 0}\n"
-                                         "      - {time: 4, speed: 4.0, ramp: 2}\n"
-                                         "      - {time: 10, speed: 3.0, ramp: 2}\n");
   bool fell = false;
-  const SimRecording run = runOrReport(shot, fell);
+  const SimRecording run = runOrReport(speedChangeShot("speed_change_4", 22.0, 4.0), fell);
   EXPECT_FALSE(fell);
   ASSERT_FALSE(run.time.empty());
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < run.time.size(); ++i)
     if (run.time[i] >= run.time.back() - 3.0) sum += run.actors.at(0).comVelocity[3 * i], ++n;
-  const double fastest = windowSpeeds(run, 4.0, 10.0).first;
+  const double fastest = fastestSecond(run, 4.0, 10.0);
   std::printf("[ change   ] 3 -> 4 -> 3 m/s: fastest 1 s mean %.3f m/s, last 3 s %.3f m/s (%s)\n", fastest, sum / n,
               fell ? "fell" : "no fall");
   EXPECT_GT(fastest, 0.97 * 4.0);

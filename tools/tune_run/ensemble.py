@@ -11,6 +11,8 @@ usage: ensemble.py KEYS_JSON SECONDS [key=value ...]
 env: BASE (3) m/s, DELTAS (-0.02,-0.01,0,0.01,0.02), RUNYAML (assets/behaviours/run.yaml),
      EXE (build-run/bin/athletics), and tune.py's TUNE_* settings.
 example (docs/running.md, round 7): BASE=4 ensemble.py '[[4, 3, 2]]' 14 speed_trail_max=0.1
+At the ends of the run range keep BASE + d within 2.5-5 m/s (DELTAS=0,0.01,... at 2.5): `athletics
+check` rejects a shot beyond it, and such a run shows as 0.00 s.
 """
 import os, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
