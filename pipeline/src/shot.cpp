@@ -703,6 +703,7 @@ struct Loader {
     if (auto choreography = m.get("choreography")) {
       const BehaviourSpec& behaviour = findBehaviour(actor.behaviour);
       for (const Value& key : choreography->items()) actor.choreography.push_back(readKey(key, behaviour, actor));
+      if (runs) checkRunSpeedChanges(actor, choreography->items());
     }
     if (actor.path) checkRunPath(actor, pathPoints, startPosition, startHeading);
     return actor;
@@ -717,6 +718,35 @@ struct Loader {
                  " m/s (already running; the speeds the runner supports)");
     }
     return speed;
+  }
+
+  // The run's changes of speed against what the runner follows (kRunMaxSpeedChange and
+  // kRunMaxChangingSpeed, shot.hpp): each speed key against the speed before it (start.speed;
+  // from a stand the first key is the standing start's target, only capped).
+  static void checkRunSpeedChanges(const Actor& actor, const std::vector<Value>& keys) {
+    double before = actor.startSpeed > 0 ? actor.startSpeed : -1;  // < 0: still standing
+    for (std::size_t i = 0; i < actor.choreography.size(); ++i) {
+      const auto found = actor.choreography[i].numbers.find("speed");
+      if (found == actor.choreography[i].numbers.end()) continue;
+      const double speed = found->second;
+      const bool fromStand = before < 0;
+      if (fromStand ? speed > kRunMaxChangingSpeed : speed != before && std::max(speed, before) > kRunMaxChangingSpeed) {
+        keys[i].fail((fromStand ? "from a stand to " + formatNumber(speed) + " m/s"
+                                : "a change of speed from " + formatNumber(before) + " to " + formatNumber(speed) + " m/s") +
+                     " is more than the runner follows; supported: changes of speed within " + formatNumber(kRunMinSpeed) +
+                     "–" + formatNumber(kRunMaxChangingSpeed) + " m/s (faster, up to " + formatNumber(kRunMaxSpeed) +
+                     " m/s, only as a steady run: start.speed and every speed key the same)");
+      }
+      if (!fromStand && std::abs(speed - before) > kRunMaxSpeedChange + 1e-9) {
+        keys[i].fail("a change of speed from " + formatNumber(before) + " to " + formatNumber(speed) +
+                     " m/s in one key is more than the runner follows; supported: at most " +
+                     formatNumber(kRunMaxSpeedChange) + " m/s per key (here " +
+                     formatNumber(std::max(kRunMinSpeed, before - kRunMaxSpeedChange)) + "–" +
+                     formatNumber(std::min(kRunMaxChangingSpeed, before + kRunMaxSpeedChange)) +
+                     " m/s; a larger change as several keys, each reached before the next)");
+      }
+      before = speed;
+    }
   }
 
   // The path block as written; its geometry is checked by checkRunPath once the choreography,

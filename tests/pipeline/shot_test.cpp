@@ -500,7 +500,7 @@ std::string runShot(const std::string& key0, const std::string& key1) {
 }
 
 TEST_F(ShotTest, RunSpeedHeadingAndStartSpeedAreRead) {
-  std::string text = runShot("{time: 0, speed: 4, heading: 90}", "{time: 1, speed: 2.5, ramp: 1}");
+  std::string text = runShot("{time: 0, speed: 4, heading: 90}", "{time: 1, speed: 3, ramp: 1}");
   text.replace(text.find("    choreography:"), 17, "    start: {speed: 3.5}\n    choreography:");
   const Shot shot = load(text);
   const Actor& actor = shot.actors.at(0);
@@ -508,8 +508,31 @@ TEST_F(ShotTest, RunSpeedHeadingAndStartSpeedAreRead) {
   EXPECT_DOUBLE_EQ(actor.startSpeed, 3.5);
   EXPECT_DOUBLE_EQ(actor.choreography.at(0).numbers.at("speed"), 4);
   EXPECT_NEAR(actor.choreography.at(0).numbers.at("heading"), M_PI / 2, 1e-12);
-  EXPECT_DOUBLE_EQ(actor.choreography.at(1).numbers.at("speed"), 2.5);
+  EXPECT_DOUBLE_EQ(actor.choreography.at(1).numbers.at("speed"), 3);
   EXPECT_NE(simInputsCanonical(shot).find("speed 3.5"), std::string::npos);
+}
+
+TEST_F(ShotTest, RunSpeedChangesBeyondWhatTheRunnerFollowsAreRejected) {
+  // kRunMaxSpeedChange (1 m/s per key) and kRunMaxChangingSpeed (4.5 m/s), measured (shot.hpp).
+  const auto run = [&](const std::string& start, const std::string& key0, const std::string& key1) {
+    std::string text = runShot(key0, key1);
+    if (!start.empty()) text.replace(text.find("    choreography:"), 17, "    start: {speed: " + start + "}\n    choreography:");
+    return text;
+  };
+  EXPECT_NO_THROW(load(run("3", "{time: 0, speed: 3}", "{time: 1, speed: 4, ramp: 2}")));
+  EXPECT_NO_THROW(load(run("4.5", "{time: 0, speed: 4.5}", "{time: 1, speed: 3.5, ramp: 2}")));
+  EXPECT_NO_THROW(load(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 5, heading: 20}")));  // steady 5 m/s
+  EXPECT_NO_THROW(load(run("0", "{time: 0, speed: 4}", "{time: 1, speed: 3, ramp: 2}")));     // from a stand to 4
+  expectError(run("3", "{time: 0, speed: 3}", "{time: 1, speed: 5, ramp: 2}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 3 to 5 m/s is more than the runner follows; supported: changes of speed within "
+              "2.5–4.5 m/s (faster, up to 5 m/s, only as a steady run: start.speed and every speed key the same)");
+  expectError(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 4.5}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 5 to 4.5 m/s is more than the runner follows");
+  expectError(run("3", "{time: 0, speed: 3}", "{time: 1, speed: 4.5}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 3 to 4.5 m/s in one key is more than the runner follows; supported: at most 1 m/s "
+              "per key (here 2.5–4 m/s; a larger change as several keys, each reached before the next)");
+  expectError(run("0", "{time: 0, speed: 5}", "{time: 1, speed: 4.5}"), 10, 9, "actors[0].choreography[0]",
+              "from a stand to 5 m/s is more than the runner follows");
 }
 
 TEST_F(ShotTest, RunSpeedOutsideTheRunnersRangeIsRejected) {
@@ -672,17 +695,17 @@ TEST_F(ShotTest, PathCornerTooTightForTheSpeed) {
               "m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 4 m/s: radius ≥ 16 m, "
               "or a run of at most 3.87 m/s for this radius");
   EXPECT_NO_THROW(load(kRunPath));
-  // At 5 m/s (a later key) the limit is 25 m, whatever the speed on the straight before it; the
-  // segments are 30 m so that a 25 m arc fits.
-  const std::string faster = replaced(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8, speed: 5}"), kPathPoints,
+  // At 4.5 m/s (a later key) the limit is 20.25 m, whatever the speed on the straight before it;
+  // the segments are 30 m so that such an arc fits.
+  const std::string faster = replaced(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8, speed: 4.5}"), kPathPoints,
                                       "[[0, 0], [30, 0], [30, 30]]");
   expectError(faster, 11, 24, "actors[0].path.points[1]",
-              "corner radius 16 m is too tight at 5 m/s (choreography[1].speed, the fastest this run asks for): "
-              "v²/R = 1.5625 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 5 m/s: "
-              "radius ≥ 25 m, or a run of at most 4 m/s for this radius");
-  expectError(replaced(faster, "corner_radius: 16", "corner_radius: 24.9"), 11, 24, "actors[0].path.points[1]",
-              "supported at 5 m/s: radius ≥ 25 m, or a run of at most 4.98 m/s for this radius");
-  EXPECT_NO_THROW(load(replaced(faster, "corner_radius: 16", "corner_radius: 25")));
+              "corner radius 16 m is too tight at 4.5 m/s (choreography[1].speed, the fastest this run asks for): "
+              "v²/R = 1.26562 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 4.5 m/s: "
+              "radius ≥ 20.25 m, or a run of at most 4 m/s for this radius");
+  expectError(replaced(faster, "corner_radius: 16", "corner_radius: 20.2"), 11, 24, "actors[0].path.points[1]",
+              "supported at 4.5 m/s: radius ≥ 20.25 m, or a run of at most 4.49 m/s for this radius");
+  EXPECT_NO_THROW(load(replaced(faster, "corner_radius: 16", "corner_radius: 20.25")));
 }
 
 TEST_F(ShotTest, PathCornerCheckedAtTheDefaultSpeedUnlessAKeySetsOneAtZero) {

@@ -74,14 +74,19 @@ double fastestSecond(const SimRecording& run, double from, double to) {
   return fastest;
 }
 
-// 3 m/s, up to `top` over 2 s from 4 s, back to 3 over 2 s from 10 s.
+// 3 m/s, up to `top` over 2 s from 4 s, back to 3 over 2 s from 10 s. athletics check rejects
+// changes to or from above kRunMaxChangingSpeed (4.5 m/s), the run controller's measured
+// capability (shot.hpp), not the goal: a faster `top` is set on the parsed shot, to go on
+// measuring the controller beyond the limit, as the turn above does.
 Shot speedChangeShot(const std::string& name, double seconds, double top) {
-  return run_testing::runShot(name, seconds,
-                              "    start: {speed: 3.0}\n"
-                              "    choreography:\n"
-                              "      - {time: 0, speed: 3.0, ramp: 0}\n"
-                              "      - {time: 4, speed: " + std::to_string(top) + ", ramp: 2}\n"
-                              "      - {time: 10, speed: 3.0, ramp: 2}\n");
+  Shot shot = run_testing::runShot(name, seconds,
+                                   "    start: {speed: 3.0}\n"
+                                   "    choreography:\n"
+                                   "      - {time: 0, speed: 3.0, ramp: 0}\n"
+                                   "      - {time: 4, speed: 4.0, ramp: 2}\n"
+                                   "      - {time: 10, speed: 3.0, ramp: 2}\n");
+  shot.actors.at(0).choreography.at(1).numbers.at("speed") = top;
+  return shot;
 }
 
 // Speed 3 → 5 → 3 m/s, ramped, within one shot: no fall, and the change is made: a 1 s mean

@@ -16,7 +16,8 @@ Scenarios (speed m/s, seconds; "holds" = no fall to the end and the criterion):
   stand_path_3, _4        from a stand onto a straight path, 20 s: within 3 % over the last 10 s
   run_path_4              running start onto a straight path, 20 s: no fall
   corner_4_r16, corner_3_r9, corner_5_r25   90° corners at check's limit (1 m/s²), running start, to 3 s past the corner
-  change_3_5_3            3 -> 5 -> 3 m/s, 2 s ramps at 4 s and 10 s, 16 s: no fall
+  change_3_4_3            3 -> 4 -> 3 m/s, 2 s ramps at 4 s and 10 s, 22 s: no fall (3 -> 5 is beyond what
+                          `athletics check` allows since round 7: kRunMaxChangingSpeed)
   stop_3                  3 m/s, a stop key at 2 s, 11 s: ends in the stand behaviour, under 0.1 m/s over the last 2 s
 """
 import argparse, math, os, subprocess, sys
@@ -40,7 +41,7 @@ for v in (3.0, 4.0):
 SCENARIOS.append(('run_path_4', 4.0, 20, dict(TUNE_PATH='[[0, 0], [300, 0]]'), 'time'))
 for name, (v, secs, env) in (('corner_4_r16', corner(4.0, 16, 20)), ('corner_3_r9', corner(3.0, 9, 20)), ('corner_5_r25', corner(5.0, 25, 40))):
     SCENARIOS.append((name, v, secs, env, 'time'))
-SCENARIOS.append(('change_3_5_3', 3.0, 16, dict(TUNE_KEYS='[[4, 5.0, 2], [10, 3.0, 2]]'), 'time'))
+SCENARIOS.append(('change_3_4_3', 3.0, 22, dict(TUNE_KEYS='[[4, 4.0, 2], [10, 3.0, 2]]'), 'time'))
 SCENARIOS.append(('stop_3', 3.0, 11, dict(TUNE_STOP='2'), 'stop'))
 
 

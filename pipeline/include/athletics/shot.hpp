@@ -63,6 +63,13 @@ constexpr double kRunDefaultSpeed = 3.0;         // m/s, desired speed until a k
 // corners at 0.5-1 m/s^2 fell 1-2 s after their end), so these late falls do not give one v^2/R;
 // 1.0 keeps out what the corner itself throws. Change it with new measurements.
 constexpr double kRunMaxLateralAcceleration = 1.0;  // m/s^2
+// Changes of speed `athletics check` allows (speed keys), the run controller's measured
+// capability (docs/running.md, round 7; 2 s ramps, ensembles of 5 runs from start speeds nudged
+// by up to 0.02 m/s): 3 -> 4 -> 3 m/s held 5/5 (16 s), 4 -> 3 5/5, 2.5 -> 3.5 5/5, 4 -> 4.5 5/5,
+// 3.5 -> 4.5 4/5; 3 -> 4.5 -> 3 held 1/5 and every change to or from 5 m/s 0/5 (3 -> 5, 4 -> 5,
+// 4.5 -> 5, 5 -> 4, and 4 -> 5 over 6 s). 5 m/s itself holds as a steady run from start.speed.
+constexpr double kRunMaxSpeedChange = 1.0;    // m/s per speed key
+constexpr double kRunMaxChangingSpeed = 4.5;  // m/s, the fastest speed a change may start or end at
 // How far start.position may be from a path's first point: the runner's pelvis starts up to
 // this far off the path and steers onto it.
 constexpr double kRunPathStartTolerance = 0.5;   // m
