@@ -388,13 +388,12 @@ double RunController::desiredSpeed(double t) const {
   return speed;
 }
 
-void RunController::governSpeed(double forwardSpeed, double dt) {
+void RunController::governSpeed(double t, double forwardSpeed, double dt) {
   constexpr double kFilterTime = 0.3;  // s, about a stride: the ripple within it is not a change of speed
   forwardSpeedFiltered_ += (forwardSpeed - forwardSpeedFiltered_) * std::min(1.0, dt / kFilterTime);
   // Pacing starts with a ramp of the shot's speed keys and lasts until the runner has come
   // within 0.05 m/s of the speed asked for after it; a standing start's ramp up and the stop
   // have their own ramps and are not paced. At a steady speed nothing here acts.
-  const double t = lastUpdate_;
   const double target = choreographySpeed(t);
   if (stopping_ || handoverTime_ >= 0) pacing_ = false;
   else if (choreographySpeed(std::max(0.0, t - 0.01)) != target) pacing_ = true;  // (before 0 it is the start speed, not a ramp)
@@ -803,7 +802,7 @@ void RunController::update(const SimTK::State& state) {
   {
     const Rotation headingFromWorld(-desiredHeading(t), ZAxis);
     const double forward = (headingFromWorld * com.velocity)[0];
-    governSpeed(forward, dt);
+    governSpeed(t, forward, dt);
     // Lean into a paced change of speed as into a curve: a point mass accelerating at a needs
     // its ground force tilted by atan(a/g) (the pitch counterpart of roll_gain's lean into
     // curves), a being the rate of the paced speed asked for (braking: a lean back).
