@@ -806,8 +806,8 @@ void RunController::update(const SimTK::State& state) {
     // Lean into a paced change of speed as into a curve: a point mass accelerating at a needs
     // its ground force tilted by atan(a/g) (the pitch counterpart of roll_gain's lean into
     // curves), a being the rate of the paced speed asked for (braking: a lean back).
+    const double reference = desiredSpeed(t);
     if (dt > 0) {
-      const double reference = desiredSpeed(t);
       if (lastReference_ >= 0) referenceRate_ += ((reference - lastReference_) / dt - referenceRate_) * std::min(1.0, dt / 0.1);
       lastReference_ = reference;
     }
@@ -819,7 +819,7 @@ void RunController::update(const SimTK::State& state) {
     if (pacing_ && p_.speedIntegralGain != integralGain_ && p_.speedIntegralGain > 0 && integralGain_ > 0)
       speedErrorIntegral_ *= integralGain_ / p_.speedIntegralGain;
     integralGain_ = p_.speedIntegralGain;
-    if (!stopping_) speedErrorIntegral_ += (forward - desiredSpeed(t)) * dt;
+    if (!stopping_) speedErrorIntegral_ += (forward - reference) * dt;
     if (p_.speedIntegralGain > 0)  // anti-windup: no more than the offset's clamp
       speedErrorIntegral_ = std::clamp(speedErrorIntegral_, -p_.speedIntegralLimit / p_.speedIntegralGain, p_.speedIntegralLimit / p_.speedIntegralGain);
   }
