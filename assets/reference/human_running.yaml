@@ -16,6 +16,15 @@ sources:
     dimensions, and added mass effects. Medicine and Science in Sports and Exercise 21(4),
     467-479 (PMID 2674599). Abstract: male recreational runners on a level treadmill at
     3.15-4.12 m/s; over that range stride frequency rose only 4 % while stride length rose 28 %.
+  arellano_kram_2011: >-
+    Arellano, C. J., Kram, R. (2011). The effects of step width and arm swing on energetic cost
+    and lateral balance during running. Journal of Biomechanics 44(7), 1291-1295. Abstract: ten subjects at 3 m/s; the preferred step
+    width lies below 15 % of leg length (running at 0 % and at 15-25 % of leg length both cost
+    more than preferred).
+  brindle_2014: >-
+    Brindle, R. A., Milner, C. E., Zhang, S., Fitzhugh, E. C. (2014). Changing step width alters
+    lower extremity biomechanics during running. Gait & Posture 39(1), 124-128. Mean preferred step width of the healthy runners 6 cm
+    (as summarised in secondary sources; the paper itself was not available here).
 speeds:
   - speed: 3.0
     step_frequency:
@@ -26,6 +35,10 @@ speeds:
       value: 1.06
       source: lieberman_2015
       note: "derived: 3.0 m/s / 2.83 steps/s"
+    step_width:
+      value: 0.06
+      source: brindle_2014
+      note: "the study's mean preferred width at its own (self-selected) speed, taken for 3 m/s; arellano_kram_2011 bounds the preferred width at 3 m/s below 15 % of leg length (about 0.13-0.14 m for a 0.9 m leg)"
   - speed: 4.0
     step_frequency:
       value: 2.95

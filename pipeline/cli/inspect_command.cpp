@@ -524,6 +524,7 @@ const GaitQuantity kGaitQuantities[] = {
     {"step_frequency", "step frequency (1/s)", 2, &gait::Summary::frequency},
     {"step_length", "step length (m)", 3, &gait::Summary::length},
     {"stride_length", "stride length (m)", 3, &gait::Summary::strideLength},
+    {"step_width", "step width (m)", 3, &gait::Summary::width},
     {"speed", "speed (m/s)", 2, &gait::Summary::speed},
 };
 
@@ -553,18 +554,18 @@ void printGaitText(const ActorGait& g, const gait::ReferenceTable* table, const 
   const gait::Summary& summary = g.summary;
   std::printf("actor %s (%s, %g kg): stance while a foot carries > %.1f N (%g%% of body weight)\n",
               g.actor->name.c_str(), g.actor->behaviour.c_str(), g.actor->mass, g.threshold, 100 * kStanceFractionOfWeight);
-  std::printf("%4s  %-5s  %9s  %9s  %9s  %7s  %7s  %8s  %7s  %7s  %6s\n", "step", "foot", "touchdown", "liftoff",
-              "next td", "stance", "flight", "freq", "length", "stride", "speed");
-  std::printf("%4s  %-5s  %9s  %9s  %9s  %7s  %7s  %8s  %7s  %7s  %6s\n", "", "", "(s)", "(s)", "(s)", "(s)", "(s)",
-              "(1/s)", "(m)", "(m)", "(m/s)");
+  std::printf("%4s  %-5s  %9s  %9s  %9s  %7s  %7s  %8s  %7s  %7s  %7s  %6s\n", "step", "foot", "touchdown", "liftoff",
+              "next td", "stance", "flight", "freq", "length", "stride", "width", "speed");
+  std::printf("%4s  %-5s  %9s  %9s  %9s  %7s  %7s  %8s  %7s  %7s  %7s  %6s\n", "", "", "(s)", "(s)", "(s)", "(s)", "(s)",
+              "(1/s)", "(m)", "(m)", "(m)", "(m/s)");
   int number = 0;
   for (const gait::Step& step : g.analysis.steps) {
     const bool inside = step.touchdown >= summary.from && step.nextTouchdown <= summary.to;
-    std::printf("%4d%s %-5s  %9s  %9s  %9s  %7s  %7s  %8s  %7s  %7s  %6s\n", ++number, inside ? " " : "*",
+    std::printf("%4d%s %-5s  %9s  %9s  %9s  %7s  %7s  %8s  %7s  %7s  %7s  %6s\n", ++number, inside ? " " : "*",
                 gait::footName(step.foot), fixed(step.touchdown, 4).c_str(), fixed(step.liftoff, 4).c_str(),
                 fixed(step.nextTouchdown, 4).c_str(), fixed(step.stance, 3).c_str(), fixed(step.flight, 3).c_str(),
                 fixed(step.frequency, 2).c_str(), fixed(step.length, 3).c_str(), fixed(step.strideLength, 3).c_str(),
-                fixed(step.speed, 2).c_str());
+                fixed(step.width, 3).c_str(), fixed(step.speed, 2).c_str());
   }
   if (number == 0) std::printf("  (no step: no touchdown was followed by the other foot's)\n");
   std::printf("summary over %.3f-%.3f s%s: %d steps, %d with double support (flight < 0); touchdowns followed by "
@@ -618,7 +619,8 @@ std::string gaitJson(const ActorGait& g, const gait::ReferenceTable* table) {
            ", \"next_touchdown\": " + jsonNumber(step.nextTouchdown) + ", \"stance\": " + jsonNumber(step.stance) +
            ", \"flight\": " + jsonNumber(step.flight) + ", \"step_time\": " + jsonNumber(step.duration) +
            ", \"step_frequency\": " + jsonNumber(step.frequency) + ", \"step_length\": " + jsonNumber(step.length) +
-           ", \"stride_length\": " + jsonNumber(step.strideLength) + ", \"speed\": " + jsonNumber(step.speed) + "}";
+           ", \"stride_length\": " + jsonNumber(step.strideLength) + ", \"step_width\": " + jsonNumber(step.width) +
+           ", \"speed\": " + jsonNumber(step.speed) + "}";
   }
   const gait::Summary& summary = g.summary;
   out += "], \"summary\": {\"from\": " + jsonNumber(summary.from) + ", \"to\": " + jsonNumber(summary.to) +

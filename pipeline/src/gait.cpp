@@ -156,6 +156,9 @@ GaitAnalysis analyseGait(const GaitInput& input) {
     const Vec2 v = meanVelocity(input, a.touchdown, b.touchdown);
     const Vec2 direction = travelDirection(v, a.touchdownPoint, b.touchdownPoint);
     step.length = along(a.touchdownPoint, b.touchdownPoint, direction);
+    const Vec2& left = a.foot == kLeft ? a.touchdownPoint : b.touchdownPoint;
+    const Vec2& right = a.foot == kLeft ? b.touchdownPoint : a.touchdownPoint;
+    step.width = along(right, left, {-direction[1], direction[0]});  // along the left normal of travel
     step.speed = v[0] * direction[0] + v[1] * direction[1];
     step.strideLength = kNaN;
     if (k + 2 < landed.size() && landed[k + 2]->foot == a.foot) {
@@ -172,7 +175,7 @@ Summary summariseGait(const GaitAnalysis& analysis, const GaitInput& input, doub
   Summary summary;
   summary.from = from;
   summary.to = to;
-  std::vector<double> stance, flight, duration, frequency, length, stride, speed;
+  std::vector<double> stance, flight, duration, frequency, length, stride, width, speed;
   for (const Step& step : analysis.steps) {
     if (step.touchdown < from || step.nextTouchdown > to) continue;
     ++summary.steps;
@@ -183,6 +186,7 @@ Summary summariseGait(const GaitAnalysis& analysis, const GaitInput& input, doub
     duration.push_back(step.duration);
     frequency.push_back(step.frequency);
     length.push_back(step.length);
+    width.push_back(step.width);
     speed.push_back(step.speed);
     // A stride ends two touchdowns later; it counts only if that one is inside too.
     const auto next = std::find_if(analysis.steps.begin(), analysis.steps.end(),
@@ -196,6 +200,7 @@ Summary summariseGait(const GaitAnalysis& analysis, const GaitInput& input, doub
   summary.frequency = statistic(frequency);
   summary.length = statistic(length);
   summary.strideLength = statistic(stride);
+  summary.width = statistic(width);
   summary.speed = statistic(speed);
   double sum = 0;
   int count = 0;
@@ -217,7 +222,7 @@ SourceLocation where(const std::string& file, const YAML::Node& node) {
   return {file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
 }
 
-const std::set<std::string> kQuantities{"stance", "flight", "step_frequency", "step_length"};
+const std::set<std::string> kQuantities{"stance", "flight", "step_frequency", "step_length", "step_width"};
 
 }  // namespace
 
@@ -258,7 +263,7 @@ ReferenceTable readReferenceTable(const std::string& path) {
       if (key == "speed") continue;
       const std::string keyPath = rowPath + "." + key;
       if (!kQuantities.count(key))
-        throw InputError(where(path, entry.first), keyPath, "unknown quantity; one of stance, flight, step_frequency, step_length");
+        throw InputError(where(path, entry.first), keyPath, "unknown quantity; one of stance, flight, step_frequency, step_length, step_width");
       const YAML::Node value = entry.second;
       if (!value["value"] || !value["source"])
         throw InputError(where(path, value), keyPath, "needs `value` and `source` (every number cites where it is from)");

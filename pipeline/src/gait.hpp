@@ -8,7 +8,8 @@
 // - A step runs from one foot's touchdown to the next touchdown, which must be the other
 //   foot's; flight = that touchdown − the first foot's liftoff (negative: double support).
 // - Lengths are horizontal distances between touchdown points measured along the direction of
-//   travel, the direction of the mean horizontal COM velocity over the step (or stride).
+//   travel, the direction of the mean horizontal COM velocity over the step (or stride); the
+//   step width is their distance across it.
 #pragma once
 
 #include <array>
@@ -48,6 +49,9 @@ struct Step {
   double frequency = 0;      // steps/s, 1 / duration
   double length = 0;         // m, along the direction of travel
   double strideLength = 0;   // m, this touchdown to the same foot's next one (NaN if none)
+  double width = 0;          // m, step width: the sideways distance between the two touchdown
+                             // points, across the direction of travel; > 0 with the left foot to
+                             // the left of the right one, < 0 a crossover
   double speed = 0;          // m/s, mean COM velocity along the direction of travel
 };
 
@@ -62,7 +66,7 @@ struct Summary {
   int steps = 0;
   int doubleSupportSteps = 0;    // steps with flight < 0
   int unpairedTouchdowns = 0;    // touchdowns followed by another of the same foot: no step
-  Statistic stance, flight, duration, frequency, length, strideLength, speed;
+  Statistic stance, flight, duration, frequency, length, strideLength, width, speed;
   double comSpeed = 0;           // m/s, mean horizontal COM speed over the window's samples
 };
 
@@ -83,8 +87,8 @@ Statistic statistic(const std::vector<double>& values);
 
 // Published human running figures (assets/reference/human_running.yaml, docs/gait.md).
 struct ReferenceValue {
-  std::string quantity;      // "stance", "flight", "step_frequency", "step_length"
-  double value = 0;          // s, s, steps/s, m
+  std::string quantity;      // "stance", "flight", "step_frequency", "step_length", "step_width"
+  double value = 0;          // s, s, steps/s, m, m
   std::string source;        // key into ReferenceTable::sources
   std::string note;          // how it was obtained (read off a figure, derived, ...)
 };

@@ -102,6 +102,7 @@ TEST(Gait, StepsByHand) {
   EXPECT_NEAR(first.length, 1.2, 1e-12);           // along u; the ±0.1 m lateral offsets drop out
   EXPECT_NEAR(first.strideLength, 2.0, 1e-12);     // L1 → L2
   EXPECT_NEAR(first.speed, 4.0, 1e-12);            // |v| along u, the vertical part ignored
+  EXPECT_NEAR(first.width, 0.2, 1e-12);            // left foot 0.1 m left of the line, right 0.1 m right
 
   const Step& second = analysis.steps[1];
   EXPECT_EQ(second.foot, kRight);
@@ -110,6 +111,7 @@ TEST(Gait, StepsByHand) {
   EXPECT_NEAR(second.duration, 0.2, 1e-12);
   EXPECT_NEAR(second.length, 0.8, 1e-12);
   EXPECT_TRUE(std::isnan(second.strideLength));      // the next right touchdown never comes
+  EXPECT_NEAR(second.width, 0.2, 1e-12);             // the same whichever foot lands first
 }
 
 TEST(Gait, SummaryMeansAndDeviationsByHand) {
@@ -126,6 +128,7 @@ TEST(Gait, SummaryMeansAndDeviationsByHand) {
   EXPECT_NEAR(all.flight.sd, 0.05 * std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(all.length.mean, 1.0, 1e-12);
   EXPECT_NEAR(all.length.sd, 0.2 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(all.width.mean, 0.2, 1e-12);
   // 1/0.3 and 1/0.2 steps/s
   EXPECT_NEAR(all.frequency.mean, (10.0 / 3 + 5) / 2, 1e-9);
   EXPECT_NEAR(all.frequency.sd, (5 - 10.0 / 3) / std::sqrt(2.0), 1e-9);
@@ -146,6 +149,23 @@ TEST(Gait, SummaryMeansAndDeviationsByHand) {
   EXPECT_EQ(early.doubleSupportSteps, 0);
   EXPECT_EQ(early.strideLength.count, 0);
   EXPECT_EQ(early.unpairedTouchdowns, 0);
+}
+
+TEST(Gait, CrossoverStepsHaveANegativeWidth) {
+  // The same run mirrored across the line of travel: the left foot lands 0.1 m right of it
+  // and the right foot 0.1 m left of it, each crossing over the other.
+  GaitInput input = synthetic([](double) { return 4.0; });
+  for (auto& channel : input.position)
+    for (size_t i = 0; i < channel.size(); i += 3) {
+      const double lateral = channel[i] * kW[0] + channel[i + 1] * kW[1];
+      channel[i] -= 2 * lateral * kW[0];
+      channel[i + 1] -= 2 * lateral * kW[1];
+    }
+  const GaitAnalysis analysis = analyseGait(input);
+  ASSERT_EQ(analysis.steps.size(), 2u);
+  EXPECT_NEAR(analysis.steps[0].width, -0.2, 1e-12);
+  EXPECT_NEAR(analysis.steps[1].width, -0.2, 1e-12);
+  EXPECT_NEAR(analysis.steps[0].length, 1.2, 1e-12);  // lengths unchanged by the mirror
 }
 
 TEST(Gait, StepSpeedIsTheTimeMeanOverTheStep) {

@@ -229,11 +229,12 @@ TEST_F(InspectGait, StepsFromTheFootForcesOfBothSpheres) {
   ASSERT_EQ(run.exitCode, 0) << run.out;
   EXPECT_NE(run.out.find("> 17.7 N (3% of body weight)"), std::string::npos) << run.out;
   // L1 → R1 → L2 → R2 → L3: four steps of 0.25 s (4 steps/s), stance 0.3097 − 0.1003, flight
-  // 0.3503 − 0.3097; the spheres move with the COM (4t), so 1 m a step at 4 m/s.
+  // 0.3503 − 0.3097; the spheres move with the COM (4t), so 1 m a step at 4 m/s; the left
+  // foot's spheres at y = 0.1, the right's at −0.1: 0.2 m wide.
   EXPECT_NE(run.out.find("4 steps, 0 with double support"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("   1  left      0.1003     0.3097     0.3503    0.209    0.041      4.00    1.000    2.000    4.00"),
+  EXPECT_NE(run.out.find("   1  left      0.1003     0.3097     0.3503    0.209    0.041      4.00    1.000    2.000    0.200    4.00"),
             std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("   4  right     0.8503     1.0597     1.1003    0.209    0.041      4.00    1.000        -    4.00"),
+  EXPECT_NE(run.out.find("   4  right     0.8503     1.0597     1.1003    0.209    0.041      4.00    1.000        -    0.200    4.00"),
             std::string::npos) << run.out;
   const CommandRun late = inspect(cache_ + " --gait --from 0.5 --to 1.2");
   ASSERT_EQ(late.exitCode, 0) << late.out;
