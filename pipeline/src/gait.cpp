@@ -224,6 +224,12 @@ SourceLocation where(const std::string& file, const YAML::Node& node) {
 
 const std::set<std::string> kQuantities{"stance", "flight", "step_frequency", "step_length", "step_width"};
 
+std::string quantityList() {  // "flight, stance, ...": the error message names what kQuantities allows
+  std::string list;
+  for (const std::string& q : kQuantities) list += (list.empty() ? "" : ", ") + q;
+  return list;
+}
+
 }  // namespace
 
 ReferenceTable readReferenceTable(const std::string& path) {
@@ -263,7 +269,7 @@ ReferenceTable readReferenceTable(const std::string& path) {
       if (key == "speed") continue;
       const std::string keyPath = rowPath + "." + key;
       if (!kQuantities.count(key))
-        throw InputError(where(path, entry.first), keyPath, "unknown quantity; one of stance, flight, step_frequency, step_length, step_width");
+        throw InputError(where(path, entry.first), keyPath, "unknown quantity; one of " + quantityList());
       const YAML::Node value = entry.second;
       if (!value["value"] || !value["source"])
         throw InputError(where(path, value), keyPath, "needs `value` and `source` (every number cites where it is from)");
