@@ -4,7 +4,8 @@ prints the time without a fall and the worst distance off the path after 1 s (tu
 path_distance, the acceptance test's measure); --steps also a per-stance table of the turn
 (stance leg, times, COM velocity heading, pelvis yaw and roll, the stance foot's offset from
 the COM across the velocity, the distance off the path).
-usage: turn.py SPEED SECONDS [key=value ...] [--steps] [--keep DIR]
+usage: turn.py SPEED SECONDS [key=value ...] [--steps]
+The trial's files (shot, run.yaml, cache c.h5 or the failed run f.h5) stay in the printed directory.
 env: TUNE_PATH ([[0,0],[20,0],[20,30]]), TUNE_CORNER (6), RUNYAML, EXE; BASE_DELTA (0): start speed offset
 `athletics sim` runs `check`, which rejects the issue's turn (4^2/6 = 2.67 m/s^2 > kRunMaxLateralAcceleration,
 1 m/s^2; since round 6 tune.py/try.py trials with TUNE_CORNER=6 at 4 m/s report 0.00 s). Round 8 measured it
@@ -29,6 +30,7 @@ exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
 tune.last_sideways_max = 0.0
 result = tune.trial(exe, tmp, text, speed + float(os.environ.get('BASE_DELTA', '0')), seconds)
 print(f'{" ".join(args[2:]) or "run.yaml"}: time {result[0]:.2f} s, worst off the path {tune.last_sideways_max:.2f} m, mean {tune.last_sideways:.2f} m', flush=True)
+print(f'files: {tmp}', flush=True)
 if '--steps' in sys.argv:
     out = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
     chan = ['actors/man/com', 'actors/man/com_velocity', 'actors/man/bodies/pelvis/orientation',
