@@ -93,7 +93,7 @@ run:
   stop_speed_gain: 0.04205         # s: equation 2's k while stopping (each step brakes harder)
   stop_final_speed: 0.71063          # m/s: a slower touchdown is the last step (no push-off; the other foot comes down beside it)
   stop_handover_speed: 0.46978       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over
-  stop_handover_time: 0.3        # s, servo commands blend from the runner's to the stand's
+  stop_handover_time: 0.05        # s, servo commands blend from the runner's to the stand's
   stop_rise_time: 0.93937            # s: the stand behaviour straightens the legs from the stop's crouch over this time
   stop_capture_gain: 0.84929         # the stop's walking steps put the heel this x the capture point offset v sqrt(h/g) ahead of the hip
   stop_body_pitch_deg: -8.16507        # the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
@@ -108,6 +108,20 @@ run:
   step_leg_length: 0.86657          # m, hip to ankle at a walking step's touchdown (the start's first, the stop's)
   stop_knee_kp: 23.9192             # the knee in the stop's walking steps: stiff, it holds the body
   stop_knee_kd: 0.79042
+  # The jump stop's values: by hand on stop_3 trials (docs/running.md "Round 8 ... the stop" and
+  # "Round 9"), with the stand's take-over hold (stand.yaml take_over).
+  jump_stop_speed: 1.3              # m/s: a stopping runner's liftoff slower than this lands on both feet, the stand takes over there (0: off, the stop walks)
+  jump_stop_capture: 0          # its heels land this x the capture offset v sqrt(h/g) ahead of the COM
+  jump_stop_half_width: 0.15       # m: each heel this far to its side of the COM (plus the sideways capture offset)
+  jump_stop_leg_length: 0.85      # m, hip to ankle at that landing
+  jump_stop_swing_gain_scale: 1.0 # x the swing gains of both legs in that flight
+  jump_stop_landing_time: 0.3       # s: after its landing the stand's knees give for this long, then it rises (0: no give)
+  jump_stop_trailing_reach: 0     # m: the trailing leg is aimed this much further ahead (it lags its place at the landing)
+  jump_stop_arm_speed: 1.5          # m/s: a stopping touchdown slower than this makes its stance the last before the jump stop (0: jump_stop_speed at the liftoff decides)
+  jump_stop_stance_pitch_deg: -25   # that stance's pitch target (< 0: back)
+  jump_stop_fold_knee_deg: 0      # in the jump stop's flight a leg still behind its place folds its knee at least this much
+  jump_stop_actual_pitch: 1       # 0-1: their inverse kinematics in the pelvis's actual pitch (1) or body_pitch_deg (0)
+  jump_stop_second_foot_time: 0   # s: the stand takes over once both feet are down, or this long after the first
   # Standing start (start.speed 0): the stand behaviour leans the body forward, then the left
   # leg pushes off and the right swings through; the desired speed ramps up from 0
   start_lean_time: 0.83805           # s: the set phase moves the stand behaviour's COM target forward over this time

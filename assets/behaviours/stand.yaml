@@ -55,3 +55,20 @@ balance:
     knee:  {kp: 20.0, kd: 1.5}
     ankle: {kp: 16.0, kd: 1.2}
     toe:   {kp: 4.0,  kd: 0.2}
+
+# After a take-over (the runner's stop hands the body over wherever its feet landed) both legs
+# hold one desired pelvis pose by inverse kinematics to the feet, and the pelvis's place over
+# the feet holds the COM on its target: set point = target + (pelvis − COM) − com_velocity_gain·v
+# − com_integral_gain·∫e (heading frame; e = COM − target, v the COM's velocity, pelvis − COM
+# filtered over offset_time). Each leg's weight share is fed forward as joint torques
+# (load_compensation). Chosen by hand on the runner's stop_3 trial (tools/tune_run/try.py with
+# stand.KEY=VALUE overrides), every variant measured in docs/running.md "Round 9".
+take_over:
+  offset_time: 1.0        # s
+  com_velocity_gain: 1.5  # s, forward
+  com_lateral_velocity_gain: 3  # s, sideways
+  com_integral_gain: 0.5  # 1/s
+  integral_limit: 0.025   # m: bound of com_integral_gain·∫e
+  target_time: 0        # s: the COM target moves from where the COM arrived to between the feet
+  stiffness_scale: 3    # x stance_gains_per_kg for the legs in the hold
+  load_compensation: 1  # x each leg's weight share, fed forward as joint torques

@@ -250,5 +250,29 @@ TEST(StateMachine, NoOpTransitionKeepsTheEntryTime) {
   EXPECT_EQ(machine.events().size(), 1u);
 }
 
+// Forward kinematics of the leg as the model builds it (hip: pitch about y, then roll about x,
+// then the thigh's yaw about its own z; knee about the thigh's y), then the inverse kinematics
+// must give the same hip and knee angles back, for a yawed thigh as for a straight one.
+TEST(LegInverseKinematics, RecoversTheAnglesOfItsForwardKinematics) {
+  const double thigh = 0.43, shank = 0.44;
+  for (double yaw : {0.0, 0.3, -0.6})
+    for (double pitch : {-0.5, -0.1, 0.2})
+      for (double roll : {-0.2, 0.0, 0.15})
+        for (double knee : {0.1, 0.6, 1.2}) {
+          const SimTK::Rotation hip = SimTK::Rotation(pitch, SimTK::YAxis) * SimTK::Rotation(roll, SimTK::XAxis) * SimTK::Rotation(yaw, SimTK::ZAxis);
+          const SimTK::Vec3 ankle = hip * (SimTK::Vec3(0, 0, -thigh) + SimTK::Rotation(knee, SimTK::YAxis) * SimTK::Vec3(0, 0, -shank));
+          const LegAngles angles = legInverseKinematics(thigh, shank, ankle, yaw);
+          EXPECT_TRUE(angles.reachable);
+          EXPECT_NEAR(angles.hipPitch, pitch, 1e-9) << yaw << " " << pitch << " " << roll << " " << knee;
+          EXPECT_NEAR(angles.hipRoll, roll, 1e-9) << yaw << " " << pitch << " " << roll << " " << knee;
+          EXPECT_NEAR(angles.knee, knee, 1e-9) << yaw << " " << pitch << " " << roll << " " << knee;
+        }
+  // Out of reach: the leg points straight at the target.
+  const LegAngles far = legInverseKinematics(thigh, shank, SimTK::Vec3(0, 0, -2), 0);
+  EXPECT_FALSE(far.reachable);
+  EXPECT_NEAR(far.hipPitch, 0, 1e-4);
+  EXPECT_NEAR(far.knee, 0, 1e-4);
+}
+
 }  // namespace
 }  // namespace athletics::sim

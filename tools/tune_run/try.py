@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """One trial of the runner with some constants overridden (the tune.py machinery): prints the
 time without a fall and the mean vx after 1 s; --steps also the per-stance table (steps.py).
-usage: try.py SPEED SECONDS [key=value ...] [--steps]
+usage: try.py SPEED SECONDS [key=value ...] [stand.key=value ...] [--steps]
+(key: run.yaml's; stand.key: stand.yaml's)
 The trial's files (shot, run.yaml, cache c.h5 or the failed run f.h5) stay in the printed directory."""
 import os, subprocess, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -10,12 +11,17 @@ import tune
 args = [a for a in sys.argv[1:] if not a.startswith('--')]
 speed, seconds = float(args[0]), float(args[1])
 text = tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))
+stand_text = None
 for kv in args[2:]:
     k, v = kv.split('=')
-    text = tune.set_value(text, k, float(v))
+    if k.startswith('stand.'):  # a constant of assets/behaviours/stand.yaml
+        if stand_text is None: stand_text = tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/stand.yaml'))
+        stand_text = tune.set_stand_value(stand_text, k[len('stand.'):], float(v))
+    else:
+        text = tune.set_value(text, k, float(v))
 tmp = tempfile.mkdtemp(prefix='try_run_')
 exe = os.path.join(tune.ROOT, 'build-run/bin/athletics')
-result = tune.trial(exe, tmp, text, speed, seconds)
+result = tune.trial(exe, tmp, text, speed, seconds, stand_text)
 if len(result) == 3:  # TUNE_STOP: time, mean |vx| over the last 2 s, ended in 'stand'
     print(f'{" ".join(args[2:])}: time {result[0]:.2f} s, mean |vx| over the last 2 s {result[1]:.2f}, stand {result[2]:.0f}', flush=True)
 else:

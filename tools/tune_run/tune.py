@@ -56,6 +56,9 @@ SPACE = {
     'start_lean_time': ('add', 0.15), 'start_com_shift': ('add', 0.03), 'start_com_lateral': ('add', 0.02), 'step_lateral_capture': ('add', 0.3), 'start_step_com_ahead': ('add', 0.03),
     'start_thrust_deg': ('add', 5), 'start_push_com_ahead': ('add', 0.05), 'step_leg_length': ('add', 0.02),
     'start_knee_kp': ('mul', 0.3), 'stop_knee_kp': ('mul', 0.3), 'stop_capture_gain': ('add', 0.15), 'start_acceleration': ('add', 0.3), 'stop_max_reach': ('add', 0.05), 'stop_reach_com_behind': ('add', 0.04),
+    'jump_stop_speed': ('add', 0.1), 'jump_stop_capture': ('add', 0.1), 'jump_stop_half_width': ('add', 0.03), 'jump_stop_arm_speed': ('add', 0.1),
+    'jump_stop_stance_pitch_deg': ('add', 5), 'jump_stop_landing_time': ('add', 0.1), 'jump_stop_trailing_reach': ('add', 0.05), 'jump_stop_actual_pitch': ('add', 0.2),
+    'jump_stop_leg_length': ('add', 0.03),
     'stop_final_speed': ('add', 0.3), 'stop_deceleration': ('add', 0.3), 'stop_speed_gain': ('add', 0.03), 'stop_handover_speed': ('add', 0.2), 'stop_knee_kd': ('mul', 0.3), 'stop_body_pitch_deg': ('add', 4), 'stop_hip_kp': ('mul', 0.3), 'stop_hip_kd': ('mul', 0.3), 'stop_handover_time': ('add', 0.2), 'stop_rise_time': ('add', 0.3), 'stop_swing_compensation': ('add', 0.3), 'stop_waist_pitch_deg': ('add', 5), 'stop_swing_gain_scale': ('mul', 0.3),
 }
 
@@ -91,15 +94,25 @@ def space(key):
     """The search kind and step of a key (a by_speed key 'v1.5:KEY' has KEY's)."""
     return SPACE[key.split(':', 1)[-1]]
 
-def make_root(tmp, text):
+def set_stand_value(text, key, value):
+    """stand.yaml's KEY (unique in that file) set to value."""
+    new, n = re.subn(r'^(\s*%s:\s*)([-+0-9.eE]+)' % re.escape(key), lambda m: m.group(1) + ('%.6g' % value), text, flags=re.M)
+    if n != 1: raise KeyError('stand.' + key)
+    return new
+
+def make_root(tmp, text, stand_text=None):
+    """A project root for one trial: run.yaml is `text`, stand.yaml `stand_text` if given; every
+    other asset is a link to the source tree's."""
     root = os.path.join(tmp, 'root')
+    own = {'run.yaml'} | ({'stand.yaml'} if stand_text is not None else set())
     if not os.path.exists(root):
         os.makedirs(os.path.join(root, 'assets', 'behaviours'))
         for entry in os.listdir(os.path.join(ROOT, 'assets')):
             if entry != 'behaviours': os.symlink(os.path.join(ROOT, 'assets', entry), os.path.join(root, 'assets', entry))
         for entry in os.listdir(os.path.join(ROOT, 'assets', 'behaviours')):
-            if entry != 'run.yaml': os.symlink(os.path.join(ROOT, 'assets', 'behaviours', entry), os.path.join(root, 'assets', 'behaviours', entry))
+            if entry not in own: os.symlink(os.path.join(ROOT, 'assets', 'behaviours', entry), os.path.join(root, 'assets', 'behaviours', entry))
     open(os.path.join(root, 'assets', 'behaviours', 'run.yaml'), 'w').write(text)
+    if stand_text is not None: open(os.path.join(root, 'assets', 'behaviours', 'stand.yaml'), 'w').write(stand_text)
     return root
 
 SHOT = """shot: tune
@@ -154,8 +167,8 @@ def keyed_trial(speed):
     only = os.environ.get('TUNE_KEYS_SPEED')
     return bool(os.environ.get('TUNE_KEYS')) and (not only or abs(float(only) - speed) < 1e-9)
 
-def trial(exe, tmp, text, speed, seconds):
-    root = make_root(tmp, text)
+def trial(exe, tmp, text, speed, seconds, stand_text=None):
+    root = make_root(tmp, text, stand_text)
     shot = os.path.join(tmp, 'shot.yaml')
     text_shot = SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed)
     if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds

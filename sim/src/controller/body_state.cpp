@@ -197,4 +197,25 @@ TwoLinkSolution solveTwoLink(double upperLength, double lowerLength, double dist
   return solution;
 }
 
+LegAngles legInverseKinematics(double thighLength, double shankLength, const Vec3& hipToAnkle, double thighYaw) {
+  LegAngles angles;
+  const TwoLinkSolution ik = solveTwoLink(thighLength, shankLength, hipToAnkle.norm());
+  angles.knee = ik.middleFlexion;
+  angles.reachable = ik.reachable;
+  // The ankle in the thigh's frame after the roll: down the thigh, then down the shank bent
+  // back by the knee in the plane the yaw turned.
+  const double back = shankLength * std::sin(angles.knee);
+  const Vec3 w(-back * std::cos(thighYaw), -back * std::sin(thighYaw), -thighLength - shankLength * std::cos(angles.knee));
+  // hipToAnkle = R_y(pitch) R_x(roll) w. The y component fixes the roll:
+  // w1 cos(roll) - w2 sin(roll) = v1, the branch through roll = 0 for v1 = w1.
+  const Vec3 v = hipToAnkle * (w.norm() / hipToAnkle.norm());  // the reachable point along the line
+  const double a = std::sqrt(w[1] * w[1] + w[2] * w[2]);
+  angles.hipRoll = -std::acos(std::clamp(v[1] / a, -1.0, 1.0)) - std::atan2(w[2], w[1]);
+  // Then the pitch turns (x, z) of the rolled w onto (v0, v2).
+  const double x = w[0], z = w[1] * std::sin(angles.hipRoll) + w[2] * std::cos(angles.hipRoll);
+  angles.hipPitch = std::atan2(v[0], v[2]) - std::atan2(x, z);
+  angles.hipPitch = std::remainder(angles.hipPitch, 2 * Pi);
+  return angles;
+}
+
 }  // namespace athletics::sim

@@ -61,4 +61,13 @@ struct TwoLinkSolution {
 };
 TwoLinkSolution solveTwoLink(double upperLength, double lowerLength, double distance);
 
+// A leg's hip pitch and roll and knee flexion that put the ankle at hipToAnkle (m, pelvis frame)
+// from the hip, exactly, for a hip that pitches (about y), then rolls (x), then turns the thigh
+// by thighYaw about its own long axis (+z; the knee's bend plane turns with it), and a knee
+// that bends about the thigh's y. rad, the model's signs: hip flexion negative, knee flexion
+// positive, roll positive towards +y. (With the knee bent, the yaw moves the ankle sideways:
+// on a planted foot it is fixed by the foot's heading, so it is an input here.)
+struct LegAngles { double hipPitch = 0, hipRoll = 0, knee = 0; bool reachable = true; };
+LegAngles legInverseKinematics(double thighLength, double shankLength, const SimTK::Vec3& hipToAnkle, double thighYaw);
+
 }  // namespace athletics::sim

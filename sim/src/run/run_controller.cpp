@@ -116,6 +116,18 @@ const std::vector<RunField>& runFields() {
     {"start_knee_kd", &RunParameters::startKneeKd, false},
     {"stop_knee_kp", &RunParameters::stopKneeKp, false},
     {"stop_knee_kd", &RunParameters::stopKneeKd, false},
+    {"jump_stop_speed", &RunParameters::jumpStopSpeed, false},
+    {"jump_stop_capture", &RunParameters::jumpStopCapture, false},
+    {"jump_stop_half_width", &RunParameters::jumpStopHalfWidth, false},
+    {"jump_stop_leg_length", &RunParameters::jumpStopLegLength, false},
+    {"jump_stop_swing_gain_scale", &RunParameters::jumpStopSwingGainScale, false},
+    {"jump_stop_actual_pitch", &RunParameters::jumpStopActualPitch, false},
+    {"jump_stop_second_foot_time", &RunParameters::jumpStopSecondFootTime, false},
+    {"jump_stop_arm_speed", &RunParameters::jumpStopArmSpeed, false},
+    {"jump_stop_trailing_reach", &RunParameters::jumpStopTrailingReach, false},
+    {"jump_stop_landing_time", &RunParameters::jumpStopLandingTime, false},
+    {"jump_stop_stance_pitch_deg", &RunParameters::jumpStopStancePitch, true},
+    {"jump_stop_fold_knee_deg", &RunParameters::jumpStopFoldKnee, true},
     {"start_lean_time", &RunParameters::startLeanTime, false},
     {"start_com_shift", &RunParameters::startComShift, false},
     {"start_com_lateral", &RunParameters::startComLateral, false},
@@ -271,8 +283,9 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
     wrist_[s][0] = actor.dofIndex("wrist_" + side + "_pitch");
     wrist_[s][1] = actor.dofIndex("wrist_" + side + "_roll");
     footSegment_[s] = actor.description.segmentIndex("foot_" + side);
+    thighSegment_[s] = actor.description.segmentIndex("thigh_" + side);
     toesSegment_[s] = actor.description.segmentIndex("toes_" + side);
-    if (legs_[s].hipPitch < 0 || legs_[s].knee < 0 || legs_[s].ankle < 0 || footSegment_[s] < 0)
+    if (legs_[s].hipPitch < 0 || legs_[s].knee < 0 || legs_[s].ankle < 0 || footSegment_[s] < 0 || thighSegment_[s] < 0)
       throw RunError("actor '" + actor.actor->name + "': the run behaviour needs hips, knees, ankles and feet");
   }
   const char* axes[3] = {"roll", "pitch", "yaw"};
@@ -431,7 +444,7 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
 
 void RunController::handOverToStand(const SimTK::State& state) {
   handoverTime_ = state.getTime();
-  stand_.takeOver(state, p_.stopRiseTime);
+  stand_.takeOver(state, p_.stopRiseTime, jumpStop_ ? p_.jumpStopLandingTime : 0.0);
   machine_.transition(kStand, state.getTime());
 }
 
@@ -560,7 +573,7 @@ void RunController::runCommand(const SimTK::State& state, std::vector<ServoComma
     };
     // The stop's walking steps brake: the ground force behind the COM pitches the body
     // forward, so their pitch target leans back (stop_body_pitch).
-    const double pitchTarget = finalStep_ ? p_.stopBodyPitch : p_.bodyPitch - stancePitchOffset_ + accelerationLean_;
+    const double pitchTarget = finalStep_ ? p_.stopBodyPitch : jumpStopArmed_ ? p_.jumpStopStancePitch : p_.bodyPitch - stancePitchOffset_ + accelerationLean_;
     blend(leg.hipPitch, q(leg.hipPitch) + (tilt[0] - pitchTarget), u(leg.hipPitch) + rate[1]);
     blend(leg.hipRoll, q(leg.hipRoll) + (tilt[1] - desiredRoll_.at(t)), u(leg.hipRoll) + rate[0]);
     blend(leg.hipYaw, q(leg.hipYaw) - wrapAngle(tilt[2]), u(leg.hipYaw) - rate[2]);
@@ -740,7 +753,45 @@ void RunController::computeTargets(const SimTK::State& state) {
     }
     target_[I.ankle] = p_.footPitchTouchdown - (pelvisPitch + target_[I.hipPitch] + target_[I.knee]);
   }
+  if (jumpStop_ && st == kFlight) jumpStopTargets(state, com, headingFromWorld, (1 - p_.jumpStopActualPitch) * p_.bodyPitch + p_.jumpStopActualPitch * pelvisPitch);
   upperBodyTargets(state);
+}
+
+void RunController::jumpStopTargets(const SimTK::State& state, const CenterOfMass& com, const Rotation& headingFromWorld,
+                                    double pelvisPitch) {
+  // Both heels land ahead of the COM at (a share of) the capture point of the linear inverted
+  // pendulum, x + v·√(h/g) (Pratt et al. 2006): two stiff legs there bring the body to rest over
+  // the feet. Sideways they straddle the sideways capture point, so the braking forces of the
+  // two feet cancel sideways (a single braking foot off the COM's line throws the body sideways:
+  // docs/running.md, round 7). Placed from the COM, which the hips move with in the flight.
+  const double T = std::sqrt(com.position[2] / kGravity);
+  const Vec3 velocity = headingFromWorld * com.velocity;
+  const double side[2] = {1, -1};  // +y is the left
+  for (int s = 0; s < 2; ++s) {
+    const LegDofs& leg = legs_[s];
+    const Vec3 hipFromCom = headingFromWorld * (actor_.bodies[thighSegment_[s]].getBodyOriginLocation(state) - com.position);
+    // The trailing leg (the one that just left the ground) lags its place at the landing: aimed further ahead.
+    const double reach = s == active_ ? 0.0 : p_.jumpStopTrailingReach;
+    const Vec2 heelFromCom(p_.jumpStopCapture * velocity[0] * T + reach, side[s] * p_.jumpStopHalfWidth + velocity[1] * T);
+    const LegPose pose = footPose(heelFromCom - Vec2(hipFromCom[0], hipFromCom[1]), p_.jumpStopLegLength, pelvisPitch);
+    target_[leg.hipPitch] = pose.hipPitch;
+    if (leg.hipRoll >= 0) target_[leg.hipRoll] = pose.hipRoll;
+    if (leg.hipYaw >= 0) target_[leg.hipYaw] = 0;
+    // As in any swing: the knee stays folded while the thigh is still behind its place (the
+    // trailing leg swings through under the body), and unfolds as it comes forward.
+    const double hipBehind = std::max(0.0, dofAngle(state, leg.hipPitch) - pose.hipPitch);
+    target_[leg.knee] = std::min(std::max(pose.knee, p_.idleKnee), pose.knee + p_.swingKneeHipCoupling * hipBehind);
+    if (hipBehind > 0.15) target_[leg.knee] = std::max(target_[leg.knee], p_.jumpStopFoldKnee);
+    target_[leg.ankle] = p_.footPitchTouchdown - (pelvisPitch + target_[leg.hipPitch] + target_[leg.knee]);
+    if (leg.toe >= 0) target_[leg.toe] = 0;
+    for (int dof : {leg.hipPitch, leg.hipRoll, leg.knee}) {
+      if (dof < 0) continue;
+      const double kp = (dof == leg.knee ? p_.swingKneeKp : p_.swingHipKp) * actor_.mass;
+      const double kd = (dof == leg.knee ? p_.swingKneeKd : p_.swingHipKd) * actor_.mass;
+      targetKp_[dof] = p_.jumpStopSwingGainScale * kp;
+      targetKd_[dof] = p_.jumpStopSwingGainScale * kd;
+    }
+  }
 }
 
 double RunController::dofAngle(const SimTK::State& state, int dof) const {
@@ -914,12 +965,24 @@ void RunController::update(const SimTK::State& state) {
       }
       break;
     case kFlight:
+      // The jump stop lands on both feet: the stand behaviour takes the body once both are
+      // down, or jump_stop_second_foot_time after the first (the stand's hold pulls a foot
+      // still in the air down where it is).
+      if (jumpStop_) {
+        const bool left = measureFoot(state, 0).force > p_.contactForce, right = measureFoot(state, 1).force > p_.contactForce;
+        if ((left || right) && firstFootDown_ < 0) firstFootDown_ = t;
+        if ((left && right) || (firstFootDown_ >= 0 && t - firstFootDown_ >= p_.jumpStopSecondFootTime)) {
+          handOverToStand(state);
+          return;
+        }
+      }
       // A load on the swing foot behind the COM is a stub, not a touchdown: the foot is
       // retracted (computeTargets) and the flight goes on.
       stub_ = foot.force > p_.contactForce && ankleAheadOfCom(state, active_) < -p_.touchdownBehindMax;
       if (foot.force > p_.contactForce && !stub_) {
         touchdownTime_ = t;
         comTouchdownHeight_ = com.position[2];
+        if (stopping_ && p_.jumpStopArmSpeed > 0 && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.jumpStopArmSpeed) jumpStopArmed_ = true;
         if (stopping_ && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.stopFinalSpeed) {
           finalStep_ = true;  // from here on the stop walks
           swingLifted_ = true;
@@ -983,6 +1046,8 @@ void RunController::update(const SimTK::State& state) {
         active_ = 1 - active_;
         alphaLo_[0] = angle_[legs_[leaving].hipPitch].at(t);
         betaLo_[0] = angle_[legs_[active_].hipPitch].at(t);
+        // A slow enough stopping runner's next landing is the last one, on both feet.
+        if (jumpStopArmed_ || (stopping_ && p_.jumpStopSpeed > 0 && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.jumpStopSpeed)) jumpStop_ = true;
         machine_.transition(kFlight, t);
       }
       break;

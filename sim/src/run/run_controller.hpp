@@ -109,6 +109,21 @@ struct RunParameters {
   double stopMaxReach = 0.35;        // m, but no further ahead (the friction must hold the braking leg)
   double stopReachComBehind = 0.05;  // m: a stop step's idle foot comes down once the stance ankle is at most this far ahead of the COM
   double stopKneeKp = 20, stopKneeKd = 1.5;     // per kg: the knee in the stop's walking steps (stiff: it holds the body, not a spring)
+  // The jump stop (a basketball player's two-footed stop): a stopping runner whose liftoff is
+  // slower than jumpStopSpeed swings the trailing leg forward too and lands that flight on both
+  // feet, side by side ahead of the COM; the stand behaviour takes over at the landing.
+  double jumpStopSpeed = 0;          // m/s (0: off, the stop walks)
+  double jumpStopCapture = 1;        // the heels land this × the capture offset v·√(h/g) ahead of the COM
+  double jumpStopHalfWidth = 0.1;    // m: each heel this far to its side of the COM (plus the sideways capture offset)
+  double jumpStopLegLength = 0.85;   // m, hip to ankle at the landing
+  double jumpStopSwingGainScale = 1; // × the swing gains of both legs in that flight (the trailing leg must come through)
+  double jumpStopLandingTime = 0;    // s: after the jump stop's landing the stand's knees give for this long before it rises (0: no give)
+  double jumpStopTrailingReach = 0;  // m: the trailing leg (just off the ground) is aimed this much further ahead, as it lags its place at the landing
+  double jumpStopArmSpeed = 0;       // m/s: a stopping touchdown slower than this makes its stance the last: it leans to jumpStopStancePitch and its liftoff begins the jump stop (0: jumpStopSpeed at the liftoff decides)
+  double jumpStopStancePitch = 0;    // rad, that stance's pitch target (< 0: back, so the flight starts pitching back against the legs' swing)
+  double jumpStopFoldKnee = 0;       // rad: in the jump stop's flight a leg still > 0.15 rad behind its place folds its knee at least this much (a shorter leg swings through with less reaction on the trunk; 0: idle_knee only)
+  double jumpStopActualPitch = 0;    // 0–1: the legs' inverse kinematics in that flight in the pelvis's actual pitch (1) or body_pitch (0)
+  double jumpStopSecondFootTime = 0; // s: the stand takes over when both feet are down, or this long after the first
   // Standing start (start.speed 0): both feet down, the ankles tip the body forward ("set");
   // once the COM is start_step_com_ahead in front of the ankles the left leg pushes off and the
   // right one swings through: the first step. The desired speed then ramps up from 0.
@@ -201,6 +216,8 @@ class RunController : public ActorController {
   double dofAngle(const SimTK::State& state, int dof) const;  // rad, the DOF's coordinate
   double capturePlacement(double forwardSpeed, double comHeight) const;  // m, the stop's heel ahead of the hip
   void computeTargets(const SimTK::State& state);
+  // The jump stop's flight: both legs to their landing beside each other (jump_stop_*).
+  void jumpStopTargets(const SimTK::State& state, const CenterOfMass& com, const SimTK::Rotation& headingFromWorld, double pelvisPitch);
   void upperBodyTargets(const SimTK::State& state);  // computeTargets(): arms (equation 6), trunk, head
   double desiredSpeed(double t) const;
   double choreographySpeed(double t) const;  // m/s, the shot's speed keys (ramped), before the governor, start and stop
@@ -215,7 +232,7 @@ class RunController : public ActorController {
   RunSchedule schedule_;
   RunParameters p_;                    // schedule_ at the desired speed of the last update
   LegDofs legs_[2];
-  int footSegment_[2], toesSegment_[2];
+  int footSegment_[2], toesSegment_[2], thighSegment_[2];
   int waist_[3], neck_[3], shoulder_[2][3], elbow_[2], wrist_[2][2];
   double thigh_ = 0.43, shank_ = 0.44;   // m
   double heelBehindAnkle_ = 0.03, ankleHeight_ = 0.07, footLength_ = 0.15;  // m
@@ -240,6 +257,9 @@ class RunController : public ActorController {
   bool swingLifted_ = false;          // a walking step's idle foot has left the ground         // s, the standing start's first push-off (< 0: not yet)
   bool stopping_ = false;
   bool closingStep_ = false;          // the stop's last step: the idle foot comes down beside the stance foot
+  bool jumpStopArmed_ = false;        // the last stance before the jump stop (jump_stop_arm_speed)
+  bool jumpStop_ = false;             // the stop's last flight lands on both feet (jump_stop_speed)
+  double firstFootDown_ = -1;         // s, the jump stop's first foot on the ground (< 0: not yet)
   bool finalStep_ = false;            // the stop walks: no push-off, each idle foot comes down ahead (capturePlacement)
   double stopStart_ = 0, stopFromSpeed_ = 0;  // s, m/s
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)

@@ -59,6 +59,16 @@ StandParameters loadStandParameters(const std::string& path) {
   parameters.recoverHold = readNumber(balance, "recover_hold", path);
   parameters.copMargin = readNumber(balance, "cop_margin", path);
   parameters.feedForwardLead = readNumber(balance, "feed_forward_lead", path);
+  const YAML::Node takeOver = root["take_over"];
+  if (!takeOver) throw InputError({path, 0, 0}, "take_over", "missing the take-over constants");
+  parameters.takeOver.offsetTime = std::max(1e-3, readNumber(takeOver, "offset_time", path));
+  parameters.takeOver.comVelocityGain = readNumber(takeOver, "com_velocity_gain", path);
+  parameters.takeOver.comIntegralGain = readNumber(takeOver, "com_integral_gain", path);
+  parameters.takeOver.targetTime = readNumber(takeOver, "target_time", path);
+  parameters.takeOver.stiffnessScale = readNumber(takeOver, "stiffness_scale", path);
+  parameters.takeOver.loadCompensation = readNumber(takeOver, "load_compensation", path);
+  parameters.takeOver.comLateralVelocityGain = readNumber(takeOver, "com_lateral_velocity_gain", path);
+  parameters.takeOver.integralLimit = readNumber(takeOver, "integral_limit", path);
   for (const auto& joint : balance["stance_gains_per_kg"]) {
     const YAML::Node gains = joint.second;
     parameters.stanceGainsPerKg[joint.first.as<std::string>()] = {readNumber(gains, "kp", path), readNumber(gains, "kd", path)};
@@ -122,6 +132,18 @@ StandController::StandController(const ActorModel& actor, const SimbodyMatterSub
   }
   const double pelvisHeight = actor.bodyOriginInModel[0][2];
   comHeight_ = std::max(0.5, pelvisHeight);
+  // The legs' geometry for the take-over's inverse kinematics (reference pose: body frames
+  // parallel to the model frame, each joint at its child segment's origin).
+  const auto origin = [&](const std::string& segment) {
+    const int index = actor.description.segmentIndex(segment);
+    return index >= 0 ? actor.bodyOriginInModel[index] : Vec3(NaN);
+  };
+  for (int s = 0; s < 2; ++s) hipInPelvis_[s] = origin(s == 0 ? "thigh_l" : "thigh_r") - actor.bodyOriginInModel[0];
+  for (int s = 0; s < 2; ++s) thighSegment_[s] = actor.description.segmentIndex(s == 0 ? "thigh_l" : "thigh_r");
+  for (int s = 0; s < 2; ++s) shankSegment_[s] = actor.description.segmentIndex(s == 0 ? "shank_l" : "shank_r");
+  thigh_ = (origin("thigh_l") - origin("shank_l")).norm();
+  shank_ = (origin("shank_l") - origin("foot_l")).norm();
+  ankleHeight_ = origin("foot_l")[2];
 }
 
 std::vector<double> StandController::poseVector(const std::string& pose) const {
@@ -194,10 +216,16 @@ void StandController::upperBodyPose(double time, std::vector<ServoCommand>& comm
 StandController::Balance StandController::measureBalance(const SimTK::State& state) const {
   Balance balance;
   const CenterOfMass com = actorCenterOfMass(matter_, actor_, state);
-  SupportPolygon support = supportPolygon(matter_, actor_, state, actor_.footSegments, kContactTolerance);
+  // After a take-over the target is between the feet wherever they are (every foot sphere, in
+  // contact or not, so that a heel lifting does not move it), starting from where the COM
+  // arrived.
+  SupportPolygon support =
+      supportPolygon(matter_, actor_, state, actor_.footSegments, takenOver_ ? Infinity : kContactTolerance);
   if (support.empty()) support = supportPolygon(matter_, actor_, state, actor_.footSegments, Infinity);
-  const Vec3 target = Vec3(support.centroid[0], support.centroid[1], 0) +
-                      ~headingFromWorld_ * Vec3(parameters_.comTargetForward + comShift_[0], comShift_[1], 0);
+  Vec2 offset(parameters_.comTargetForward + comShift_[0], comShift_[1]);
+  if (takenOver_)
+    offset = arrivalOffset_ * (1 - SmoothTransition{riseStart_, parameters_.takeOver.targetTime, 0, 1}.value(state.getTime()));
+  const Vec3 target = Vec3(support.centroid[0], support.centroid[1], 0) + ~headingFromWorld_ * Vec3(offset[0], offset[1], 0);
   const Vec3 errorH = headingFromWorld_ * (com.position - target);
   const Vec3 velocityH = headingFromWorld_ * com.velocity;
   const double timeConstant = std::sqrt(comHeight_ / kGravity);  // capture point (linear inverted pendulum)
@@ -214,11 +242,15 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   const std::size_t n = actor_.dofs.size();
   commands.resize(n);
   for (std::size_t i = 0; i < n; ++i)
-    commands[i] = {legNeutral(i, state.getTime()), 0, actor_.dofs[i].description->kp, actor_.dofs[i].description->kd};
+    commands[i] = {neutral_[i], 0, actor_.dofs[i].description->kp, actor_.dofs[i].description->kd};
   upperBodyPose(state.getTime(), commands);
   if (state.getSystemStage() < Stage::Velocity) return;  // initial pose only
 
   const Balance balance = measureBalance(state);
+  if (takenOver_) {
+    holdCommand(state, balance, commands);
+    return;
+  }
   const MobilizedBody& pelvis = actor_.bodies[0];
   const Vec2 pelvisTilt = pitchRoll(headingFromWorld_ * pelvis.getBodyRotation(state));
   const Vec3 pelvisRate = headingFromWorld_ * pelvis.getBodyAngularVelocity(state);
@@ -229,11 +261,8 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   // torques never jump when the state machine changes state.
   const double forward = balance.captureError[0];
   const double excess = std::max(0.0, std::abs(forward) - parameters_.hipStrategyDeadband);
-  double pelvisPitchTarget = std::clamp(std::copysign(parameters_.hipStrategyGain * excess, forward),
-                                        -parameters_.hipStrategyMaxPitch, parameters_.hipStrategyMaxPitch);
-  // After a take-over the pelvis, like the legs, comes upright from where it arrived.
-  if (!riseFrom_.empty())
-    pelvisPitchTarget += (1 - SmoothTransition{riseStart_, riseTime_, 0, 1}.value(state.getTime())) * risePelvisPitch_;
+  const double pelvisPitchTarget = std::clamp(std::copysign(parameters_.hipStrategyGain * excess, forward),
+                                              -parameters_.hipStrategyMaxPitch, parameters_.hipStrategyMaxPitch);
 
   const double mass = actor_.mass;
   const auto stance = [&](int dof, const char* kind) {
@@ -263,14 +292,14 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
     const Vec2 ankleOffset = parameters_.ankleComGain * balance.error + parameters_.ankleComVelocityGain * balance.velocity +
                              parameters_.ankleComIntegralGain * comErrorIntegral_;
     if (leg.anklePitch >= 0) {
-      commands[leg.anklePitch].angle = legNeutral(leg.anklePitch, state.getTime()) + ankleOffset[0] + feedForwardLean(state.getTime());
+      commands[leg.anklePitch].angle = neutral_[leg.anklePitch] + ankleOffset[0] + feedForwardLean(state.getTime());
       stance(leg.anklePitch, "ankle");
       // Plantarflexion (positive) pushes the COP towards the ball of the foot.
       commands[leg.anklePitch].maxTorque = parameters_.copMargin * load * footToe_;
       commands[leg.anklePitch].minTorque = -parameters_.copMargin * load * footHeel_;
     }
     if (leg.ankleRoll >= 0) {
-      commands[leg.ankleRoll].angle = legNeutral(leg.ankleRoll, state.getTime()) - ankleOffset[1];
+      commands[leg.ankleRoll].angle = neutral_[leg.ankleRoll] - ankleOffset[1];
       stance(leg.ankleRoll, "ankle");
     }
     // Stance hips servo the pelvis's world orientation (pitch and roll), as the paper's
@@ -284,7 +313,7 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
     // narrow, so the hips keep their own stiffness against sideways sway of the legs and add
     // the pelvis's world roll and the lateral COM error on top.
     if (leg.hipRoll >= 0) {
-      commands[leg.hipRoll].angle = legNeutral(leg.hipRoll, state.getTime()) + pelvisTilt[1] + ankleOffset[1];
+      commands[leg.hipRoll].angle = neutral_[leg.hipRoll] + pelvisTilt[1] + ankleOffset[1];
       commands[leg.hipRoll].velocity = pelvisRate[0];
       stance(leg.hipRoll, "hip");
     }
@@ -294,25 +323,143 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   }
 }
 
-double StandController::legNeutral(int dof, double time) const {
-  if (riseFrom_.empty() || !isLegDof_[dof]) return neutral_[dof];
-  const double w = SmoothTransition{riseStart_, riseTime_, 0, 1}.value(time);
-  return (1 - w) * riseFrom_[dof] + w * neutral_[dof];
+double StandController::holdProgress(double time) const { return SmoothTransition{riseStart_, riseTime_, 0, 1}.value(time); }
+
+void StandController::holdCommand(const SimTK::State& state, const Balance& balance, std::vector<ServoCommand>& commands) const {
+  // A stance the stand did not choose (a runner's stop: the feet staggered, apart, one of them
+  // perhaps still coming down): instead of servoing each joint about the standing pose, which
+  // on such a stance makes the legs fight each other and leaves the weight on one foot, both
+  // legs hold one desired pelvis pose by inverse kinematics to where the feet are. The pelvis's
+  // place over the feet follows the COM error (ankle strategy, done with the whole leg); its
+  // attitude is upright at the heading; its height rises from where it arrived to standing.
+  const double t = state.getTime();
+  const auto& gains = parameters_.takeOver;
+  const MobilizedBody& pelvis = actor_.bodies[0];
+  const double rise = holdProgress(t);
+  const double pitchDesired = risePelvisPitch_ * (1 - rise);  // upright from where it arrived
+  const Rotation pelvisDesired(pitchDesired, YAxis);           // heading frame
+  // Where the pelvis would put the COM on its target, with the pelvis-to-COM offset of the
+  // last pelvisOffsetTime (the joints' stiffness then holds the COM there), less the velocity
+  // and integral terms.
+  const Vec2 comTarget = Vec2(balance.comInHeading[0], balance.comInHeading[1]) - balance.error;
+  const Vec2 damping(gains.comVelocityGain * balance.velocity[0], gains.comLateralVelocityGain * balance.velocity[1]);
+  const Vec2 place = comTarget + pelvisFromCom_ - damping - gains.comIntegralGain * comErrorIntegral_;
+  Vec3 pelvisTarget(place[0], place[1], 0);
+
+  // The ankles stay where they are on the ground, flat (a foot still in the air comes down),
+  // and the feet keep their headings: each thigh turns to its foot's (with the knee bent the
+  // leg could otherwise swing its knee sideways about the hip–ankle line, a motion no pelvis
+  // set point sees).
+  Vec3 ankle[2];
+  double footYaw[2];
+  for (int s = 0; s < 2; ++s) {
+    const Transform& foot = actor_.bodies[footSegment_[s]].getBodyTransform(state);
+    ankle[s] = headingFromWorld_ * foot.p();
+    ankle[s][2] = ankleHeight_;
+    const Vec3 forward = headingFromWorld_ * foot.R().x();
+    footYaw[s] = std::atan2(forward[1], forward[0]);
+  }
+  // Standing height: the highest pelvis at which both legs keep the standing knee bend.
+  const double bentLeg = std::sqrt(thigh_ * thigh_ + shank_ * shank_ + 2 * thigh_ * shank_ * std::cos(parameters_.kneeBend));
+  double standing = Infinity;
+  for (int s = 0; s < 2; ++s) {
+    const Vec3 hipOffset = pelvisDesired * hipInPelvis_[s];
+    const Vec2 across(pelvisTarget[0] + hipOffset[0] - ankle[s][0], pelvisTarget[1] + hipOffset[1] - ankle[s][1]);
+    const double below = std::sqrt(std::max(0.0, bentLeg * bentLeg - across.normSqr()));
+    standing = std::min(standing, ankle[s][2] + below - hipOffset[2]);
+  }
+  pelvisTarget[2] = t < riseStart_ ? risePelvisHeight_ : (1 - rise) * risePelvisHeight_ + rise * standing;
+
+  const double mass = actor_.mass;
+  const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
+  const auto stance = [&](int dof, const char* kind) {
+    const auto found = parameters_.stanceGainsPerKg.find(kind);
+    if (dof < 0 || found == parameters_.stanceGainsPerKg.end()) return;
+    commands[dof].kp = gains.stiffnessScale * found->second.first * mass;
+    commands[dof].kd = gains.stiffnessScale * found->second.second * mass;
+    commands[dof].velocity = 0;
+  };
+
+  // Share of the weight on each foot, from where the COM projects onto the line between the
+  // ankles (the feet may be staggered along the heading as well as apart): it bounds the
+  // ankle torque the foot can transmit before its heel or toe lifts.
+  double leftShare = 0.5;
+  const Vec2 between(ankle[0][0] - ankle[1][0], ankle[0][1] - ankle[1][1]);
+  if (between.normSqr() > 1e-6) {
+    const Vec2 comFromRight(balance.comInHeading[0] - ankle[1][0], balance.comInHeading[1] - ankle[1][1]);
+    leftShare = std::clamp(dot(comFromRight, between) / between.normSqr(), 0.0, 1.0);
+  }
+  const double weight = mass * kGravity;
+  for (int side = 0; side < 2; ++side) {
+    const LegDofs& leg = legs_[side];
+    const Vec3 hip = pelvisTarget + pelvisDesired * hipInPelvis_[side];
+    const LegAngles angles = legInverseKinematics(thigh_, shank_, ~pelvisDesired * (ankle[side] - hip), footYaw[side]);
+    if (leg.hipPitch >= 0) {
+      commands[leg.hipPitch].angle = angles.hipPitch;
+      stance(leg.hipPitch, "hip");
+    }
+    if (leg.hipRoll >= 0) {
+      commands[leg.hipRoll].angle = angles.hipRoll;
+      stance(leg.hipRoll, "hip");
+    }
+    if (leg.hipYaw >= 0) {  // the thigh turned by footYaw about +z of the (unturned) pelvis
+      stance(leg.hipYaw, "hip");
+      commands[leg.hipYaw].angle = footYaw[side] / actor_.dofs[leg.hipYaw].description->axis[2];
+    }
+    if (leg.knee >= 0) {
+      commands[leg.knee].angle = angles.knee;
+      stance(leg.knee, "knee");
+    }
+    if (leg.anklePitch >= 0) {  // the foot flat under the desired leg
+      commands[leg.anklePitch].angle = -(pitchDesired + angles.hipPitch + angles.knee);
+      stance(leg.anklePitch, "ankle");
+      const double load = weight * (side == 0 ? leftShare : 1 - leftShare);
+      commands[leg.anklePitch].maxTorque = parameters_.copMargin * load * footToe_;
+      commands[leg.anklePitch].minTorque = -parameters_.copMargin * load * footHeel_;
+    }
+    if (leg.ankleRoll >= 0) {
+      commands[leg.ankleRoll].angle = -angles.hipRoll;
+      stance(leg.ankleRoll, "ankle");
+    }
+    if (leg.toe >= 0) {
+      commands[leg.toe].angle = 0;
+      stance(leg.toe, "toe");
+    }
+    // Load compensation: each leg carries its share of the weight as a vertical push on the
+    // ground below its ankle (τ = Jᵀ f, added to the set points as τ/kp). Without it the servos
+    // hold the weight by their errors alone, and on a wide or staggered stance the legs then
+    // also push their feet apart or along, which the friction only holds by creeping.
+    const Vec3 up = Vec3(0, 0, weight * (side == 0 ? leftShare : 1 - leftShare) * gains.loadCompensation);
+    const Vec3 ground = actor_.bodies[footSegment_[side]].getBodyOriginLocation(state) - Vec3(0, 0, ankleHeight_);
+    const auto compensate = [&](int dof, const Vec3& jointAxis, const Vec3& jointCentre) {
+      if (dof < 0 || commands[dof].kp <= 0) return;
+      const double torque = -dot(jointAxis, cross(ground - jointCentre, up));  // on the distal segment
+      commands[dof].angle += torque / commands[dof].kp;
+    };
+    const Rotation& pelvisR = pelvis.getBodyRotation(state);
+    const Vec3 hipCentre = actor_.bodies[thighSegment_[side]].getBodyOriginLocation(state);
+    compensate(leg.hipPitch, pelvisR * Vec3(0, 1, 0), hipCentre);
+    if (leg.hipPitch >= 0) compensate(leg.hipRoll, pelvisR * (Rotation(q(leg.hipPitch), YAxis) * Vec3(1, 0, 0)), hipCentre);
+    compensate(leg.knee, actor_.bodies[thighSegment_[side]].getBodyRotation(state) * Vec3(0, 1, 0),
+               actor_.bodies[shankSegment_[side]].getBodyOriginLocation(state));
+  }
 }
 
-void StandController::takeOver(const SimTK::State& state, double riseTime) {
-  // The legs' set points start from the pose they arrive in (a runner's stop ends crouched)
-  // and rise to the standing pose over riseTime: straightening the knees at once would throw
-  // the body up off its feet.
-  riseFrom_.assign(actor_.dofs.size(), 0);
-  for (std::size_t i = 0; i < actor_.dofs.size(); ++i)
-    riseFrom_[i] = matter_.getMobilizedBody(actor_.dofs[i].body).getOneQ(state, actor_.dofs[i].coordinate);
-  riseStart_ = state.getTime();
+void StandController::takeOver(const SimTK::State& state, double riseTime, double landingTime) {
+  takenOver_ = true;
+  riseStart_ = state.getTime() + landingTime;
   riseTime_ = riseTime;
+  landingEnd_ = landingTime > 0 ? riseStart_ : -1;
   const Mat33& R = actor_.bodies[0].getBodyRotation(state).asMat33();
   const double yaw = std::atan2(R(1, 0), R(0, 0));  // of the pelvis's forward (x) axis
   headingFromWorld_ = Rotation(-yaw, ZAxis);
   risePelvisPitch_ = pitchRoll(headingFromWorld_ * actor_.bodies[0].getBodyRotation(state))[0];
+  risePelvisHeight_ = actor_.bodies[0].getBodyOriginLocation(state)[2];
+  arrivalOffset_ = Vec2(0, 0);
+  const Balance arrival = measureBalance(state);  // (after the new heading and with no offset yet)
+  arrivalOffset_ = arrival.error;
+  const Vec3 pelvisH = headingFromWorld_ * actor_.bodies[0].getBodyOriginLocation(state);
+  pelvisFromCom_ = Vec2(pelvisH[0] - arrival.comInHeading[0], pelvisH[1] - arrival.comInHeading[1]);
   comErrorIntegral_ = Vec2(0, 0);
   calmSince_ = state.getTime();
   lastUpdate_ = state.getTime();
@@ -325,9 +472,18 @@ void StandController::update(const SimTK::State& state) {
   lastUpdate_ = time;
   if (state.getSystemStage() < Stage::Velocity) return;
   if (!poseShiftsReady_) computePoseComShifts();
+  // A landing: the pelvis's set height follows it down (the legs give, storing nothing).
+  if (time < landingEnd_) risePelvisHeight_ = std::min(risePelvisHeight_, actor_.bodies[0].getBodyOriginLocation(state)[2]);
   const Balance balance = measureBalance(state);
+  if (takenOver_) {  // the pelvis-to-COM offset follows the upper body's pose, slowly (holdCommand)
+    const Vec3 pelvisH = headingFromWorld_ * actor_.bodies[0].getBodyOriginLocation(state);
+    const Vec2 offset(pelvisH[0] - balance.comInHeading[0], pelvisH[1] - balance.comInHeading[1]);
+    pelvisFromCom_ += std::min(1.0, dt / parameters_.takeOver.offsetTime) * (offset - pelvisFromCom_);
+  }
   comErrorIntegral_ += dt * balance.error;
-  for (int k = 0; k < 2; ++k) comErrorIntegral_[k] = std::clamp(comErrorIntegral_[k], -kIntegralLimit, kIntegralLimit);
+  // Anti-windup; after a take-over the integral's share of the pelvis set point is bounded instead.
+  const double limit = takenOver_ ? parameters_.takeOver.integralLimit / std::max(1e-9, parameters_.takeOver.comIntegralGain) : kIntegralLimit;
+  for (int k = 0; k < 2; ++k) comErrorIntegral_[k] = std::clamp(comErrorIntegral_[k], -limit, limit);
 
   const double speed = balance.velocity.norm();
   const bool disturbed = speed > parameters_.recoverSpeed || balance.margin < parameters_.hipStrategyDeadband;

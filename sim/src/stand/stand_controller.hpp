@@ -33,6 +33,19 @@ struct StandParameters {
   double feedForwardLead = 0.3;      // s, how far ahead of a pose the lean that balances it starts
   // Stance-leg servo gains per kg of body mass (the leg carries the body, not just the limb).
   std::map<std::string, std::pair<double, double>> stanceGainsPerKg;  // joint kind -> kp, kd
+  // After a take-over (a runner's stop) the feet are wherever the stop put them, staggered or
+  // wide: both legs hold the pelvis by inverse kinematics over a COM target between the feet
+  // (stand.yaml `take_over`).
+  struct TakeOver {
+    double offsetTime = 1;        // s: the pelvis-to-COM offset the set point assumes follows the measured one this slowly
+    double comVelocityGain = 0.2; // s: m of set point per m/s of COM velocity, forward
+    double comLateralVelocityGain = 0.2; // s: the same sideways
+    double comIntegralGain = 0.5; // 1/s
+    double integralLimit = 0.025; // m: the integral term's share of the set point is bounded by this
+    double targetTime = 1;        // s: the COM target moves from where the COM arrived to between the feet
+    double stiffnessScale = 1;    // × the stance gains for the legs' servos in the hold
+    double loadCompensation = 1;  // × each leg's weight share fed forward as joint torques (0: none)
+  } takeOver;
 };
 StandParameters loadStandParameters(const std::string& path);
 
@@ -43,9 +56,11 @@ class StandController : public ActorController {
   void command(const SimTK::State& state, std::vector<ServoCommand>& commands) const override;
   void update(const SimTK::State& state) override;
   // Takes over an athlete that arrives in motion from another behaviour (the runner's stop):
-  // balance about the heading the pelvis has now, from a fresh start of the feedback.
-  // Its legs rise from their pose at the take-over to the standing pose over riseTime (s).
-  void takeOver(const SimTK::State& state, double riseTime = 0);
+  // balance about the heading the pelvis has now, from a fresh start of the feedback, with the
+  // feet where they are. For landingTime (s) the legs give as the body comes down (a landing's
+  // energy is absorbed, not stored to rebound with); then the pelvis rises from where it arrived
+  // to the standing height over riseTime (s).
+  void takeOver(const SimTK::State& state, double riseTime = 0, double landingTime = 0);
   // Moves the COM target (m, heading frame: forward, left) from its place over the feet: the
   // runner's standing start leans the body forward and over its first stance foot.
   void setComShift(const SimTK::Vec2& shift) { comShift_ = shift; }
@@ -70,6 +85,9 @@ class StandController : public ActorController {
   void computePoseComShifts();
   double poseComShift(double time) const;  // m, forward, of the choreographed pose
   double feedForwardLean(double time) const;
+  // The legs after a take-over: inverse kinematics from the desired pelvis to the feet.
+  void holdCommand(const SimTK::State& state, const Balance& balance, std::vector<ServoCommand>& commands) const;
+  double holdProgress(double time) const;  // 0 → 1: the rise after a take-over
 
   const ActorModel& actor_;
   const SimTK::SimbodyMatterSubsystem& matter_;
@@ -83,17 +101,23 @@ class StandController : public ActorController {
   std::vector<double> neutral_;                // [dof] rad
   double comHeight_ = 1;                       // m, for the capture point
   SimTK::Vec2 comShift_{0, 0};                 // m, forward and left: setComShift
-  std::vector<double> riseFrom_;               // [dof] rad, the pose at takeOver (empty: none)
+  bool takenOver_ = false;                     // takeOver was called: holdCommand drives the legs
   double riseStart_ = 0, riseTime_ = 0;        // s
+  double landingEnd_ = -1;                     // s: until then the legs give (takeOver)
   double risePelvisPitch_ = 0;                 // rad, the pelvis pitch at takeOver
-  double legNeutral(int dof, double time) const;  // a leg DOF's standing angle, rising after takeOver
+  double risePelvisHeight_ = 0;                // m, the pelvis height the rise starts from
+  SimTK::Vec2 arrivalOffset_{0, 0};            // m, heading frame: COM − target at takeOver
+  SimTK::Vec2 pelvisFromCom_{0, 0};            // m, heading frame: pelvis − COM, filtered (holdCommand)
+  SimTK::Vec3 hipInPelvis_[2];                 // m, hip joint centres in the pelvis frame
+  double thigh_ = 0.43, shank_ = 0.44;         // m, hip to knee, knee to ankle
+  double ankleHeight_ = 0.07;                  // m, above the ground with the foot flat
   double calmSince_ = 0;
   SimTK::Vec2 comErrorIntegral_{0, 0};         // m·s
   double lastUpdate_ = 0;
   // DOF indices, -1 where the model lacks the DOF.
   struct LegDofs { int hipPitch, hipRoll, hipYaw, knee, anklePitch, ankleRoll, toe; };
   LegDofs legs_[2];
-  int footSegment_[2] = {-1, -1};
+  int footSegment_[2] = {-1, -1}, thighSegment_[2] = {-1, -1}, shankSegment_[2] = {-1, -1};
   double footHeel_ = 0, footToe_ = 0;          // m, ankle to heel / ball contact, along the foot
   std::vector<bool> isLegDof_;
 };
