@@ -330,8 +330,9 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
   // perhaps still coming down): instead of servoing each joint about the standing pose, which
   // on such a stance makes the legs fight each other and leaves the weight on one foot, both
   // legs hold one desired pelvis pose by inverse kinematics to where the feet are. The pelvis's
-  // place over the feet follows the COM error (ankle strategy, done with the whole leg); its
-  // attitude is upright at the heading; its height rises from where it arrived to standing.
+  // place over the feet is where it holds the COM on its target (the ankle strategy, done with
+  // the whole leg); its attitude is upright at the heading; its height rises from where it
+  // arrived to standing. docs/running.md "Round 9" has the measurements behind each part.
   const double t = state.getTime();
   const auto& gains = parameters_.takeOver;
   const MobilizedBody& pelvis = actor_.bodies[0];
@@ -339,8 +340,8 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
   const double pitchDesired = risePelvisPitch_ * (1 - rise);  // upright from where it arrived
   const Rotation pelvisDesired(pitchDesired, YAxis);           // heading frame
   // Where the pelvis would put the COM on its target, with the pelvis-to-COM offset of the
-  // last pelvisOffsetTime (the joints' stiffness then holds the COM there), less the velocity
-  // and integral terms.
+  // last take_over.offset_time (the joints' stiffness then holds the COM there), less the
+  // velocity and integral terms.
   const Vec2 comTarget = Vec2(balance.comInHeading[0], balance.comInHeading[1]) - balance.error;
   const Vec2 damping(gains.comVelocityGain * balance.velocity[0], gains.comLateralVelocityGain * balance.velocity[1]);
   const Vec2 place = comTarget + pelvisFromCom_ - damping - gains.comIntegralGain * comErrorIntegral_;
@@ -402,9 +403,10 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
       commands[leg.hipRoll].angle = angles.hipRoll;
       stance(leg.hipRoll, "hip");
     }
-    if (leg.hipYaw >= 0) {  // the thigh turned by footYaw about +z of the (unturned) pelvis
+    const double yawAxis = leg.hipYaw >= 0 ? actor_.dofs[leg.hipYaw].description->axis[2] : 0;  // ±1 for a ±z axis
+    if (std::abs(yawAxis) > 0.5) {  // the thigh turned by footYaw about +z of the (unturned) pelvis
       stance(leg.hipYaw, "hip");
-      commands[leg.hipYaw].angle = footYaw[side] / actor_.dofs[leg.hipYaw].description->axis[2];
+      commands[leg.hipYaw].angle = footYaw[side] / yawAxis;
     }
     if (leg.knee >= 0) {
       commands[leg.knee].angle = angles.knee;
