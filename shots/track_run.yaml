@@ -4,8 +4,9 @@
 # docs/running.md; the track: docs/props.md.
 #
 # Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
-# - it does not stop: the stop into a stand does not work yet (docs/running.md, "Round 5"),
-#   so the path has stop_at_end: false and the shot ends running;
+# - it does not stop: the stop into a stand holds only in the acceptance shot (3 m/s on a
+#   straight) and its neighbouring constants fall (docs/running.md, "Round 9"), so the path has
+#   stop_at_end: false and the shot ends running;
 # - it ends 10 s in, about 7 m into the curve (the same run holds to at least 16 s, a quarter
 #   of the way round; 10 s keeps the default render short);
 # - it wanders up to ~0.2 m across the lane line.

@@ -89,7 +89,7 @@ run:
   waist_pitch_deg: 3
   trunk_kp_scale: 1.0
   # Stop (a stop key, or the end of a path with stop_at_end): slow down, then hand over to stand
-  stop_deceleration: 0.87921         # m/s^2, the desired speed ramps down to 0 at this rate
+  stop_deceleration: 1         # m/s^2, the desired speed ramps down to 0 at this rate
   stop_speed_gain: 0.04205         # s: equation 2's k while stopping (each step brakes harder)
   stop_final_speed: 0.71063          # m/s: a slower touchdown is the last step (no push-off; the other foot comes down beside it)
   stop_handover_speed: 0.46978       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over
@@ -118,7 +118,7 @@ run:
   jump_stop_landing_time: 0.3       # s: after its landing the stand's knees give for this long, then it rises (0: no give)
   jump_stop_trailing_reach: 0     # m: the trailing leg is aimed this much further ahead (it lags its place at the landing)
   jump_stop_arm_speed: 1.5          # m/s: a stopping touchdown slower than this makes its stance the last before the jump stop (0: jump_stop_speed at the liftoff decides)
-  jump_stop_stance_pitch_deg: -25   # that stance's pitch target (< 0: back)
+  jump_stop_stance_pitch_deg: -18   # that stance's pitch target (< 0: back)
   jump_stop_fold_knee_deg: 0      # in the jump stop's flight a leg still behind its place folds its knee at least this much
   jump_stop_actual_pitch: 1       # 0-1: their inverse kinematics in the pelvis's actual pitch (1) or body_pitch_deg (0)
   jump_stop_second_foot_time: 0   # s: the stand takes over once both feet are down, or this long after the first

@@ -70,5 +70,6 @@ take_over:
   com_integral_gain: 0.5  # 1/s
   integral_limit: 0.025   # m: bound of com_integral_gain·∫e
   target_time: 0        # s: the COM target moves from where the COM arrived to between the feet
-  stiffness_scale: 3    # x stance_gains_per_kg for the legs in the hold
+  stiffness_scale: 3    # x stance_gains_per_kg for the legs in the hold (not the toes)
   load_compensation: 1  # x each leg's weight share, fed forward as joint torques
+  ankle_cop_margin: 0.8  # as balance.cop_margin, for the hold's ankles

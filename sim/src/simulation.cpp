@@ -195,8 +195,20 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
         const double t = (sample - 1 + static_cast<double>(tick) / ticksPerSample) / shot.sim.sampleRate;
         // stepTo also returns at the start of a continuous interval; a few returns short of
         // the tick are normal, a stall is a failure.
-        for (int attempt = 0; attempt < 4 && integrator.getTime() < t - 1e-12 && !integrator.isSimulationOver(); ++attempt)
-          integrator.stepTo(t);
+        for (int attempt = 0; attempt < 4 && integrator.getTime() < t - 1e-12 && !integrator.isSimulationOver(); ++attempt) {
+          // A failed step (CPodes: the error test failed down to its minimum step) is the
+          // run's failure, reported with the time and the controllers' states like a fall, so
+          // that what was simulated up to it is kept for inspection; not an internal error.
+          try {
+            integrator.stepTo(t);
+          } catch (const SimTK::Exception::Base& failure) {
+            std::string reason = failure.getMessageText();
+            std::replace(reason.begin(), reason.end(), '\n', ' ');
+            while (!reason.empty() && reason.back() == ' ') reason.pop_back();
+            throw RunError("the integrator failed at t = " + sim::formatTime(integrator.getTime()) + " s (" + reason +
+                           "; states: " + sim::describeControllerStates(system) + ")");
+          }
+        }
         if (integrator.isSimulationOver() || integrator.getTime() < t - 1e-12)
           throw RunError("integration stopped at t = " + sim::formatTime(integrator.getTime()) + " s: " +
                          (integrator.isSimulationOver() ? Integrator::getTerminationReasonString(integrator.getTerminationReason())

@@ -1046,8 +1046,10 @@ void RunController::update(const SimTK::State& state) {
         active_ = 1 - active_;
         alphaLo_[0] = angle_[legs_[leaving].hipPitch].at(t);
         betaLo_[0] = angle_[legs_[active_].hipPitch].at(t);
-        // A slow enough stopping runner's next landing is the last one, on both feet.
-        if (jumpStopArmed_ || (stopping_ && p_.jumpStopSpeed > 0 && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.jumpStopSpeed)) jumpStop_ = true;
+        // A slow enough stopping runner's next landing is the last one, on both feet; with
+        // jump_stop_arm_speed set, only after the leaning-back stance (else the flight pikes).
+        const bool slowEnough = stopping_ && p_.jumpStopSpeed > 0 && Vec2(com.velocity[0], com.velocity[1]).norm() < p_.jumpStopSpeed;
+        if (jumpStopArmed_ || (slowEnough && p_.jumpStopArmSpeed <= 0)) jumpStop_ = true;
         machine_.transition(kFlight, t);
       }
       break;

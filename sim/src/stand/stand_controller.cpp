@@ -67,6 +67,7 @@ StandParameters loadStandParameters(const std::string& path) {
   parameters.takeOver.targetTime = readNumber(takeOver, "target_time", path);
   parameters.takeOver.stiffnessScale = readNumber(takeOver, "stiffness_scale", path);
   parameters.takeOver.loadCompensation = readNumber(takeOver, "load_compensation", path);
+  parameters.takeOver.copMargin = readNumber(takeOver, "ankle_cop_margin", path);
   parameters.takeOver.comLateralVelocityGain = readNumber(takeOver, "com_lateral_velocity_gain", path);
   parameters.takeOver.integralLimit = readNumber(takeOver, "integral_limit", path);
   for (const auto& joint : balance["stance_gains_per_kg"]) {
@@ -376,8 +377,12 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
   const auto stance = [&](int dof, const char* kind) {
     const auto found = parameters_.stanceGainsPerKg.find(kind);
     if (dof < 0 || found == parameters_.stanceGainsPerKg.end()) return;
-    commands[dof].kp = gains.stiffnessScale * found->second.first * mass;
-    commands[dof].kd = gains.stiffnessScale * found->second.second * mass;
+    // Not the toes: their segment is light, and its servo's time constant at ×3 (kd/I ~ µs)
+    // is needlessly stiff for the integrator (the ankles, also light, need it: ×1 there gave a
+    // fall in stop_3 at 12.2 s).
+    const double scale = std::string(kind) == "toe" ? 1.0 : gains.stiffnessScale;
+    commands[dof].kp = scale * found->second.first * mass;
+    commands[dof].kd = scale * found->second.second * mass;
     commands[dof].velocity = 0;
   };
 
@@ -416,8 +421,8 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
       commands[leg.anklePitch].angle = -(pitchDesired + angles.hipPitch + angles.knee);
       stance(leg.anklePitch, "ankle");
       const double load = weight * (side == 0 ? leftShare : 1 - leftShare);
-      commands[leg.anklePitch].maxTorque = parameters_.copMargin * load * footToe_;
-      commands[leg.anklePitch].minTorque = -parameters_.copMargin * load * footHeel_;
+      commands[leg.anklePitch].maxTorque = gains.copMargin * load * footToe_;
+      commands[leg.anklePitch].minTorque = -gains.copMargin * load * footHeel_;
     }
     if (leg.ankleRoll >= 0) {
       commands[leg.ankleRoll].angle = -angles.hipRoll;

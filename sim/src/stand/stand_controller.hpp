@@ -45,6 +45,7 @@ struct StandParameters {
     double targetTime = 1;        // s: the COM target moves from where the COM arrived to between the feet
     double stiffnessScale = 1;    // × the stance gains for the legs' servos in the hold
     double loadCompensation = 1;  // × each leg's weight share fed forward as joint torques (0: none)
+    double copMargin = 0.8;       // the ankle torque bound, as balance.cop_margin, for the hold
   } takeOver;
 };
 StandParameters loadStandParameters(const std::string& path);
