@@ -25,6 +25,7 @@ run:
   placement_actual_attitude: 0.226339   # 0-1: swing-leg IK in the desired (0) or actual (1) pelvis pitch frame
   leg_length_touchdown: 0.845837     # m, hip to ankle at touchdown (fixes z_hh)
   lateral_offset: 0.04           # m, heel lands this far inward of the hip
+  stop_lateral_offset: 0.04      # m, the same while stopping (larger: narrower steps)
   ground_speed_match: -0.103765       # m, extra forward reach early in flight, removed before touchdown (< 0, the search's choice: the foot starts behind and swings forward into the touchdown point)
   foot_pitch_touchdown_deg: -8   # foot to ground at touchdown (< 0: toes up, heel lands first)
   stance_duration_initial: 0.141109  # s, t_s before a stance has been measured

@@ -45,6 +45,7 @@ const std::vector<RunField>& runFields() {
     {"placement_actual_attitude", &RunParameters::placementActualAttitude, false},
     {"leg_length_touchdown", &RunParameters::legLengthTouchdown, false},
     {"lateral_offset", &RunParameters::lateralOffset, false},
+    {"stop_lateral_offset", &RunParameters::stopLateralOffset, false},
     {"ground_speed_match", &RunParameters::groundSpeedMatch, false},
     {"foot_pitch_touchdown_deg", &RunParameters::footPitchTouchdown, true},
     {"stance_duration_initial", &RunParameters::stanceDurationInitial, false},
@@ -644,7 +645,9 @@ void RunController::computeTargets(const SimTK::State& state) {
     hh[0] += std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit);
     // The stop's walking steps begin: the heel to the capture point (capturePlacement).
     if (stopping_ && Vec2(velocity[0], velocity[1]).norm() < p_.stopFinalSpeed) hh[0] = capturePlacement(velocity[0], com.position[2]);
-    hh[1] -= side[a] * p_.lateralOffset;
+    // A stopping runner's steps are narrower: each stance off the COM's line pushes it sideways,
+    // and the stop's last landing cannot take out a sideways speed (docs/running.md, round 9).
+    hh[1] -= side[a] * (stopping_ ? p_.stopLateralOffset : p_.lateralOffset);
     // In the pelvis frame of the desired attitude, not the actual one: tying the swing leg to
     // the actual pitch feeds back positively in flight (the leg flexes as the body pitches
     // forward, which pitches the body further forward).

@@ -33,6 +33,7 @@ struct RunParameters {
   double placementActualAttitude = 0;// 0–1: the swing leg's IK in the desired (0) or actual (1) pelvis pitch frame
   double legLengthTouchdown = 0.84;  // m, hip to ankle at touchdown (gives z_hh)
   double lateralOffset = 0.04;       // m, the heel lands this much inward of the hip
+  double stopLateralOffset = 0.04;   // m, the same while stopping (narrower steps)
   double groundSpeedMatch = 0.08;    // m, extra forward reach of the swing foot early in flight
   double footPitchTouchdown = -0.15; // rad, foot angle to the ground at touchdown (< 0: toes up)
   double stanceDurationInitial = 0.22; // s, t_s before the first stance has been measured
