@@ -95,7 +95,7 @@ run:
   stop_final_speed: 0.71063          # m/s: a slower touchdown is the last step (no push-off; the other foot comes down beside it)
   stop_handover_speed: 0.46978       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over
   stop_handover_time: 0.05        # s, servo commands blend from the runner's to the stand's
-  stop_rise_time: 0.93937            # s: the stand behaviour straightens the legs from the stop's crouch over this time
+  stop_rise_time: 0.93937            # s: the stand behaviour raises the pelvis from the landing to standing height over this time
   stop_capture_gain: 0.84929         # the stop's walking steps put the heel this x the capture point offset v sqrt(h/g) ahead of the hip
   stop_body_pitch_deg: -8.16507        # the pelvis pitch target of the stop's walking steps (< 0: lean back against the braking)
   stop_hip_kp: 18.9493              # their stance hip (attitude servo)
