@@ -111,14 +111,14 @@ run:
   stop_knee_kd: 0.79042
   # The jump stop's values: by hand on stop_3 trials (docs/running.md "Round 8 ... the stop" and
   # "Round 9"), with the stand's take-over hold (stand.yaml take_over).
-  jump_stop_speed: 1.3              # m/s: a stopping runner's liftoff slower than this lands on both feet, the stand takes over there (0: off, the stop walks)
+  jump_stop_speed: 1.3              # m/s: with jump_stop_arm_speed 0, a stopping runner's liftoff slower than this lands on both feet, the stand takes over there (0 and arm speed 0: off, the stop walks)
   jump_stop_capture: 0          # its heels land this x the capture offset v sqrt(h/g) ahead of the COM
   jump_stop_half_width: 0.15       # m: each heel this far to its side of the COM (plus the sideways capture offset)
   jump_stop_leg_length: 0.85      # m, hip to ankle at that landing
   jump_stop_swing_gain_scale: 1.0 # x the swing gains of both legs in that flight
   jump_stop_landing_time: 0.3       # s: after its landing the stand's knees give for this long, then it rises (0: no give)
   jump_stop_trailing_reach: 0     # m: the trailing leg is aimed this much further ahead (it lags its place at the landing)
-  jump_stop_arm_speed: 1.5          # m/s: a stopping touchdown slower than this makes its stance the last before the jump stop (0: jump_stop_speed at the liftoff decides)
+  jump_stop_arm_speed: 1.5          # m/s: a stopping touchdown slower than this makes its stance the last (leaning back); its liftoff starts the jump stop (0: jump_stop_speed at the liftoff decides)
   jump_stop_stance_pitch_deg: -18   # that stance's pitch target (< 0: back)
   jump_stop_fold_knee_deg: 0      # in the jump stop's flight a leg still behind its place folds its knee at least this much
   jump_stop_actual_pitch: 1       # 0-1: their inverse kinematics in the pelvis's actual pitch (1) or body_pitch_deg (0)

@@ -206,7 +206,9 @@ class RunController : public ActorController {
 
   Foot measureFoot(const SimTK::State& state, int leg) const;
   // Set points that put a leg's ankle at hipToAnkle (m, heading frame) from its hip, for the
-  // pelvis pitched by `pitch` (rad): two-link inverse kinematics.
+  // pelvis pitched by `pitch` (rad): two-link inverse kinematics. Approximate (the knee's
+  // offset added to the hip pitch, no thigh yaw); the exact athletics::sim::legInverseKinematics
+  // (body_state) would change the motion the run constants were tuned for.
   struct LegPose { double hipPitch, hipRoll, knee; };
   LegPose legInverseKinematics(const SimTK::Vec3& hipToAnkle, double pitch) const;
   LegPose footPose(const SimTK::Vec2& heelFromHip, double legLength, double pitch) const;  // heel placed, leg length fixed

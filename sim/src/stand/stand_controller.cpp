@@ -324,6 +324,11 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   }
 }
 
+Vec2 StandController::pelvisFromCom(const SimTK::State& state, const Balance& balance) const {
+  const Vec3 pelvis = headingFromWorld_ * actor_.bodies[0].getBodyOriginLocation(state);
+  return Vec2(pelvis[0] - balance.comInHeading[0], pelvis[1] - balance.comInHeading[1]);
+}
+
 double StandController::holdProgress(double time) const { return SmoothTransition{riseStart_, riseTime_, 0, 1}.value(time); }
 
 void StandController::holdCommand(const SimTK::State& state, const Balance& balance, std::vector<ServoCommand>& commands) const {
@@ -374,13 +379,12 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
 
   const double mass = actor_.mass;
   const auto q = [&](int dof) { return matter_.getMobilizedBody(actor_.dofs[dof].body).getOneQ(state, actor_.dofs[dof].coordinate); };
-  const auto stance = [&](int dof, const char* kind) {
+  // scale: gains.stiffnessScale, but 1 for the toes: their segment is light, and its servo's
+  // time constant at ×3 (kd/I ~ µs) is needlessly stiff for the integrator (the ankles, also
+  // light, need it: ×1 there gave a fall in stop_3 at 12.2 s).
+  const auto stance = [&](int dof, const char* kind, double scale) {
     const auto found = parameters_.stanceGainsPerKg.find(kind);
     if (dof < 0 || found == parameters_.stanceGainsPerKg.end()) return;
-    // Not the toes: their segment is light, and its servo's time constant at ×3 (kd/I ~ µs)
-    // is needlessly stiff for the integrator (the ankles, also light, need it: ×1 there gave a
-    // fall in stop_3 at 12.2 s).
-    const double scale = std::string(kind) == "toe" ? 1.0 : gains.stiffnessScale;
     commands[dof].kp = scale * found->second.first * mass;
     commands[dof].kd = scale * found->second.second * mass;
     commands[dof].velocity = 0;
@@ -402,35 +406,35 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
     const LegAngles angles = legInverseKinematics(thigh_, shank_, ~pelvisDesired * (ankle[side] - hip), footYaw[side]);
     if (leg.hipPitch >= 0) {
       commands[leg.hipPitch].angle = angles.hipPitch;
-      stance(leg.hipPitch, "hip");
+      stance(leg.hipPitch, "hip", gains.stiffnessScale);
     }
     if (leg.hipRoll >= 0) {
       commands[leg.hipRoll].angle = angles.hipRoll;
-      stance(leg.hipRoll, "hip");
+      stance(leg.hipRoll, "hip", gains.stiffnessScale);
     }
     const double yawAxis = leg.hipYaw >= 0 ? actor_.dofs[leg.hipYaw].description->axis[2] : 0;  // ±1 for a ±z axis
     if (std::abs(yawAxis) > 0.5) {  // the thigh turned by footYaw about +z of the (unturned) pelvis
-      stance(leg.hipYaw, "hip");
+      stance(leg.hipYaw, "hip", gains.stiffnessScale);
       commands[leg.hipYaw].angle = footYaw[side] / yawAxis;
     }
     if (leg.knee >= 0) {
       commands[leg.knee].angle = angles.knee;
-      stance(leg.knee, "knee");
+      stance(leg.knee, "knee", gains.stiffnessScale);
     }
     if (leg.anklePitch >= 0) {  // the foot flat under the desired leg
       commands[leg.anklePitch].angle = -(pitchDesired + angles.hipPitch + angles.knee);
-      stance(leg.anklePitch, "ankle");
+      stance(leg.anklePitch, "ankle", gains.stiffnessScale);
       const double load = weight * (side == 0 ? leftShare : 1 - leftShare);
       commands[leg.anklePitch].maxTorque = gains.copMargin * load * footToe_;
       commands[leg.anklePitch].minTorque = -gains.copMargin * load * footHeel_;
     }
     if (leg.ankleRoll >= 0) {
       commands[leg.ankleRoll].angle = -angles.hipRoll;
-      stance(leg.ankleRoll, "ankle");
+      stance(leg.ankleRoll, "ankle", gains.stiffnessScale);
     }
     if (leg.toe >= 0) {
       commands[leg.toe].angle = 0;
-      stance(leg.toe, "toe");
+      stance(leg.toe, "toe", 1.0);
     }
     // Load compensation: each leg carries its share of the weight as a vertical push on the
     // ground below its ankle (τ = Jᵀ f, added to the set points as τ/kp). Without it the servos
@@ -465,8 +469,7 @@ void StandController::takeOver(const SimTK::State& state, double riseTime, doubl
   arrivalOffset_ = Vec2(0, 0);
   const Balance arrival = measureBalance(state);  // (after the new heading and with no offset yet)
   arrivalOffset_ = arrival.error;
-  const Vec3 pelvisH = headingFromWorld_ * actor_.bodies[0].getBodyOriginLocation(state);
-  pelvisFromCom_ = Vec2(pelvisH[0] - arrival.comInHeading[0], pelvisH[1] - arrival.comInHeading[1]);
+  pelvisFromCom_ = pelvisFromCom(state, arrival);
   comErrorIntegral_ = Vec2(0, 0);
   calmSince_ = state.getTime();
   lastUpdate_ = state.getTime();
@@ -483,9 +486,7 @@ void StandController::update(const SimTK::State& state) {
   if (time < landingEnd_) risePelvisHeight_ = std::min(risePelvisHeight_, actor_.bodies[0].getBodyOriginLocation(state)[2]);
   const Balance balance = measureBalance(state);
   if (takenOver_) {  // the pelvis-to-COM offset follows the upper body's pose, slowly (holdCommand)
-    const Vec3 pelvisH = headingFromWorld_ * actor_.bodies[0].getBodyOriginLocation(state);
-    const Vec2 offset(pelvisH[0] - balance.comInHeading[0], pelvisH[1] - balance.comInHeading[1]);
-    pelvisFromCom_ += std::min(1.0, dt / parameters_.takeOver.offsetTime) * (offset - pelvisFromCom_);
+    pelvisFromCom_ += std::min(1.0, dt / parameters_.takeOver.offsetTime) * (pelvisFromCom(state, balance) - pelvisFromCom_);
   }
   comErrorIntegral_ += dt * balance.error;
   // Anti-windup; after a take-over the integral's share of the pelvis set point is bounded instead.

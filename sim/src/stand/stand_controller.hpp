@@ -89,6 +89,7 @@ class StandController : public ActorController {
   // The legs after a take-over: inverse kinematics from the desired pelvis to the feet.
   void holdCommand(const SimTK::State& state, const Balance& balance, std::vector<ServoCommand>& commands) const;
   double holdProgress(double time) const;  // 0 → 1: the rise after a take-over
+  SimTK::Vec2 pelvisFromCom(const SimTK::State& state, const Balance& balance) const;  // m, heading frame
 
   const ActorModel& actor_;
   const SimTK::SimbodyMatterSubsystem& matter_;
