@@ -8,17 +8,21 @@ acceptance tests and the shots use, each through tune.py's trial (so the same sh
 private project root), and prints for each: how long it ran, its measure, and whether it holds.
 
 usage: suite.py [--yaml run.yaml] [--set KEY=VALUE ...] [--only NAME,NAME] [--jobs 2]
-                [--exe build-run/bin/athletics]
+                [--exe build-run/bin/athletics] [--nudges -0.01,0,0.01,0.02]
 KEY may name a by_speed entry's constant as vSPEED:KEY (tune.py). Exit code 0 whatever holds.
 
 Scenarios (speed m/s, seconds; "holds" = no fall to the end and the criterion):
   speed_2.5 … speed_5.0   running start, straight, 20 s: mean vx over the last 10 s within 3 %
   stand_path_3, _4        from a stand onto a straight path, 20 s: within 3 % over the last 10 s
   run_path_4              running start onto a straight path, 20 s: no fall
+  stand_ramp_3            from a stand, 3 m/s over a 1 s ramp, no path, 20 s: no fall
   corner_4_r16, corner_3_r9, corner_5_r25   90° corners at check's limit (1 m/s²), running start, to 3 s past the corner
   change_3_4_3            3 -> 4 -> 3 m/s, 2 s ramps at 4 s and 10 s, 22 s: no fall (3 -> 5 is beyond what
                           `athletics check` allows since round 7: kRunMaxChangingSpeed)
   stop_3                  3 m/s, a stop key at 2 s, 11 s: ends in the stand behaviour, under 0.1 m/s over the last 2 s
+  stop_path_3             the acceptance stop: from a stand, 3 m/s (1 s ramp), stop at the end of a 30 m path, 20 s
+--nudges D,D,...: each scenario at speed + D for each D (the start and the speed asked for, as
+ensemble.py), and a count of how many hold per scenario: the measure of robustness (round 10).
 """
 import argparse, math, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
@@ -39,10 +43,15 @@ for v in (2.5, 3.0, 4.0, 5.0):
 for v in (3.0, 4.0):
     SCENARIOS.append(('stand_path_%g' % v, v, 20, dict(TUNE_MEAN_FROM='10', TUNE_STANDING='1', TUNE_PATH='[[0, 0], [300, 0]]'), 'speed'))
 SCENARIOS.append(('run_path_4', 4.0, 20, dict(TUNE_PATH='[[0, 0], [300, 0]]'), 'time'))
+# From a stand, 3 m/s reached over a 1 s ramp, heading 0, no path: the acceptance stop's running part.
+SCENARIOS.append(('stand_ramp_3', 3.0, 20, dict(TUNE_STANDING='1', TUNE_RAMP='1'), 'time'))
 for name, (v, secs, env) in (('corner_4_r16', corner(4.0, 16, 20)), ('corner_3_r9', corner(3.0, 9, 20)), ('corner_5_r25', corner(5.0, 25, 40))):
     SCENARIOS.append((name, v, secs, env, 'time'))
 SCENARIOS.append(('change_3_4_3', 3.0, 22, dict(TUNE_KEYS='[[4, 4.0, 2], [10, 3.0, 2]]'), 'time'))
 SCENARIOS.append(('stop_3', 3.0, 11, dict(TUNE_STOP='2'), 'stop'))
+# The acceptance test's stop (RunAcceptance.StartFromStandingRunThirtyMetresStopAndStand): from a
+# stand, 3 m/s ramped over 1 s, stop at the end of a 30 m path, 20 s; judged as stop_3 (last 2 s).
+SCENARIOS.append(('stop_path_3', 3.0, 20, dict(TUNE_STANDING='1', TUNE_RAMP='1', TUNE_PATH='[[0, 0], [30, 0]]', TUNE_STOP_AT_END='1'), 'stop'))
 
 
 def run_one(exe, text, scenario):
@@ -76,12 +85,29 @@ def main():
     ap.add_argument('--only', default='')
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--exe', default=os.path.join(tune.ROOT, 'build-run/bin/athletics'))
+    ap.add_argument('--nudges', default='', help='comma-separated speed nudges, m/s: an ensemble per scenario')
     a = ap.parse_args()
     text = tune.read_yaml(a.yaml)
     for kv in a.set:
         key, value = kv.split('=')
         text = tune.set_value(text, key, float(value))
     chosen = [s for s in SCENARIOS if not a.only or s[0] in a.only.split(',')]
+    if a.nudges:
+        # A nudge that leaves the run range (2.5-5 m/s, which `athletics check` enforces) is
+        # taken the other way.
+        inside = lambda speed, d: d if 2.5 <= speed + d <= 5.0 else -d
+        nudged = [(name + '%+g' % inside(speed, d), speed + inside(speed, d), seconds, env, kind)
+                  for name, speed, seconds, env, kind in chosen for d in (float(x) for x in a.nudges.split(','))]
+        by_scenario = {name: [] for name, *_ in chosen}
+        with ThreadPoolExecutor(a.jobs) as pool:
+            for (name, *_), (label, time, end, holds, measure) in zip(nudged, pool.map(lambda s: run_one(a.exe, text, s), nudged)):
+                base = next(n for n in by_scenario if label.startswith(n) and label[len(n):len(n) + 1] in '+-')
+                by_scenario[base].append((holds, time))
+                print('%-18s %6.2f of %5.2f s  %-6s %s' % (label, time, end, 'holds' if holds else 'FALLS' if time < end - 0.01 else 'misses', measure), flush=True)
+        for name, results in by_scenario.items():
+            print('%-14s holds %d/%d, mean time %.2f s' % (name, sum(h for h, _ in results), len(results), sum(t for _, t in results) / len(results)))
+        print('%d of %d trials hold' % (sum(h for r in by_scenario.values() for h, _ in r), len(nudged)))
+        return
     held = 0
     with ThreadPoolExecutor(a.jobs) as pool:
         for name, time, end, holds, measure in pool.map(lambda s: run_one(a.exe, text, s), chosen):

@@ -25,6 +25,8 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_KEYS                  more speed keys after the first, JSON [[time, speed, ramp], ...] (a speed change;
                              its trial has no speed error term)
   TUNE_KEYS_SPEED            only the trial at this speed gets TUNE_KEYS (the others run straight)
+  TUNE_STOP_AT_END           with TUNE_PATH: stop at the path's end (scored as TUNE_STOP)
+  TUNE_RAMP                  the first speed key ramps over this many seconds (0)
   TUNE_STOP                  a stop key at this time; the score is then time without a fall
                              - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
   TUNE_STOP_WEIGHT (2)       that w
@@ -178,8 +180,11 @@ def trial(exe, tmp, text, speed, seconds, stand_text=None):
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}' + extra, 1)
     if os.environ.get('TUNE_PATH'):  # a path (its points, JSON) instead of a fixed heading
         text_shot = text_shot.replace(', heading: 0, ramp: 0}', ', ramp: 0}').replace(
-            '    choreography:', '    path: {points: %s, corner_radius: %s, stop_at_end: false}\n    choreography:'
-            % (os.environ['TUNE_PATH'], os.environ.get('TUNE_CORNER', '6')))
+            '    choreography:', '    path: {points: %s, corner_radius: %s, stop_at_end: %s}\n    choreography:'
+            % (os.environ['TUNE_PATH'], os.environ.get('TUNE_CORNER', '6'), 'true' if os.environ.get('TUNE_STOP_AT_END') else 'false'))
+    if os.environ.get('TUNE_RAMP'):  # the first speed key ramps over this many seconds (the standing start's acceleration)
+        text_shot = text_shot.replace('speed: %s, heading: 0, ramp: 0}' % speed, 'speed: %s, heading: 0, ramp: %s}' % (speed, os.environ['TUNE_RAMP']), 1)
+        text_shot = text_shot.replace('speed: %s, ramp: 0}' % speed, 'speed: %s, ramp: %s}' % (speed, os.environ['TUNE_RAMP']), 1)
     if os.environ.get('TUNE_STANDING'):  # the standing start: at rest, the desired speed ramps up from the first step
         text_shot = text_shot.replace('start: {position: [0, 0], heading: 0, speed: %s}' % speed, 'start: {position: [0, 0], heading: 0, speed: 0}')
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
@@ -205,7 +210,7 @@ def trial(exe, tmp, text, speed, seconds, stand_text=None):
     last_sideways = sum(sideways) / len(sideways) if sideways else 0.0
     last_sideways_max = max(sideways) if sideways else 0.0
     T = t[-1] if t else 0.0
-    if os.environ.get('TUNE_STOP'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
+    if os.environ.get('TUNE_STOP') or os.environ.get('TUNE_STOP_AT_END'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
         late = [abs(v) for tt, v in zip(t, vx) if tt >= T - 2.0]
         standing = 1.0 if rows and int(float(rows[-1][-1])) == 6 else 0.0
         return T, (sum(late) / len(late) if late else 0.0), standing
