@@ -96,13 +96,15 @@ def main():
         # A nudge that leaves the run range (2.5-5 m/s, which `athletics check` enforces) is
         # taken the other way.
         inside = lambda speed, d: d if 2.5 <= speed + d <= 5.0 else -d
-        nudged = [(name + '%+g' % inside(speed, d), speed + inside(speed, d), seconds, env, kind)
+        # (A corner's nudge upwards can pass check's 1 m/s² limit: check rejects it, and it
+        # counts as a fall at 0 s, the same in every configuration.)
+        nudged = [(name, (name + '%+g' % inside(speed, d), speed + inside(speed, d), seconds, env, kind))
                   for name, speed, seconds, env, kind in chosen for d in (float(x) for x in a.nudges.split(','))]
         by_scenario = {name: [] for name, *_ in chosen}
         with ThreadPoolExecutor(a.jobs) as pool:
-            for (name, *_), (label, time, end, holds, measure) in zip(nudged, pool.map(lambda s: run_one(a.exe, text, s), nudged)):
-                base = next(n for n in by_scenario if label.startswith(n) and label[len(n):len(n) + 1] in '+-')
-                by_scenario[base].append((holds, time))
+            results = pool.map(lambda s: run_one(a.exe, text, s[1]), nudged)
+            for (name, _), (label, time, end, holds, measure) in zip(nudged, results):
+                by_scenario[name].append((holds, time))
                 print('%-18s %6.2f of %5.2f s  %-6s %s' % (label, time, end, 'holds' if holds else 'FALLS' if time < end - 0.01 else 'misses', measure), flush=True)
         for name, results in by_scenario.items():
             print('%-14s holds %d/%d, mean time %.2f s' % (name, sum(h for h, _ in results), len(results), sum(t for _, t in results) / len(results)))
