@@ -54,6 +54,16 @@ SCENARIOS.append(('stop_3', 3.0, 11, dict(TUNE_STOP='2'), 'stop'))
 SCENARIOS.append(('stop_path_3', 3.0, 20, dict(TUNE_STANDING='1', TUNE_RAMP='1', TUNE_PATH='[[0, 0], [30, 0]]', TUNE_STOP_AT_END='1'), 'stop'))
 
 
+def nudge(scenario, d):
+    """The scenario at its speed + d (the start and the speed asked for), named NAME+d. A nudge
+    that leaves the run range (2.5-5 m/s, which `athletics check` enforces) is taken the other
+    way. (A corner's nudge upwards can pass check's 1 m/s² limit: check rejects it, and it counts
+    as a fall at 0 s, the same in every configuration.)"""
+    name, speed, seconds, env, kind = scenario
+    if not 2.5 <= speed + d <= 5.0: d = -d
+    return name + '%+g' % d, speed + d, seconds, env, kind
+
+
 def run_one(exe, text, scenario):
     """One scenario in a child process (tune.trial reads its settings from the environment)."""
     name, speed, seconds, env, kind = scenario
@@ -93,13 +103,7 @@ def main():
         text = tune.set_value(text, key, float(value))
     chosen = [s for s in SCENARIOS if not a.only or s[0] in a.only.split(',')]
     if a.nudges:
-        # A nudge that leaves the run range (2.5-5 m/s, which `athletics check` enforces) is
-        # taken the other way.
-        inside = lambda speed, d: d if 2.5 <= speed + d <= 5.0 else -d
-        # (A corner's nudge upwards can pass check's 1 m/s² limit: check rejects it, and it
-        # counts as a fall at 0 s, the same in every configuration.)
-        nudged = [(name, (name + '%+g' % inside(speed, d), speed + inside(speed, d), seconds, env, kind))
-                  for name, speed, seconds, env, kind in chosen for d in (float(x) for x in a.nudges.split(','))]
+        nudged = [(scenario[0], nudge(scenario, d)) for scenario in chosen for d in (float(x) for x in a.nudges.split(','))]
         by_scenario = {name: [] for name, *_ in chosen}
         with ThreadPoolExecutor(a.jobs) as pool:
             results = pool.map(lambda s: run_one(a.exe, text, s[1]), nudged)

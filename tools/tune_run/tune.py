@@ -32,7 +32,8 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_STOP_WEIGHT (2)       that w
   TUNE_GROUND_STIFFNESS, TUNE_GROUND_DISSIPATION  the ground (1e6 Pa, 1 s/m)
   TUNE_SUITE                 instead of all that: score these scenarios of suite.py (names, comma-separated), each
-                             its time run / its length, + 1 if it holds (cmaes.py's --speeds/--seconds unused)"""
+                             its time run / its length, + 1 if it holds (cmaes.py's --speeds/--seconds unused)
+  TUNE_NUDGES (0)            with TUNE_SUITE: each scenario at its speed + each of these (suite.py --nudges), summed"""
 import argparse, csv, io, json, math, os, re, shutil, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -222,7 +223,9 @@ def score(exe, tmp, text, speeds, seconds):
     if os.environ.get('TUNE_SUITE'):  # scenarios of suite.py: each scores its share of the time run, + 1 if it holds
         import suite
         total, detail = 0.0, []
-        for scenario in [s for s in suite.SCENARIOS if s[0] in os.environ['TUNE_SUITE'].split(',')]:
+        nudges = [float(d) for d in os.environ.get('TUNE_NUDGES', '0').split(',')]
+        chosen = [s for s in suite.SCENARIOS if s[0] in os.environ['TUNE_SUITE'].split(',')]
+        for scenario in [suite.nudge(s, d) for s in chosen for d in nudges]:
             name, time, end, holds, measure = suite.run_one(exe, text, scenario)
             total += time / end + (1.0 if holds else 0.0)
             detail.append({'scenario': name, 'time': round(time, 3), 'holds': bool(holds)})
