@@ -170,6 +170,10 @@ def keyed_trial(speed):
     only = os.environ.get('TUNE_KEYS_SPEED')
     return bool(os.environ.get('TUNE_KEYS')) and (not only or abs(float(only) - speed) < 1e-9)
 
+def stop_trial():
+    """Whether the trial ends in a stop (a cue, or the path's end): it is then scored as a stop."""
+    return bool(os.environ.get('TUNE_STOP') or os.environ.get('TUNE_STOP_AT_END'))
+
 def trial(exe, tmp, text, speed, seconds, stand_text=None):
     root = make_root(tmp, text, stand_text)
     shot = os.path.join(tmp, 'shot.yaml')
@@ -184,8 +188,7 @@ def trial(exe, tmp, text, speed, seconds, stand_text=None):
             '    choreography:', '    path: {points: %s, corner_radius: %s, stop_at_end: %s}\n    choreography:'
             % (os.environ['TUNE_PATH'], os.environ.get('TUNE_CORNER', '6'), 'true' if os.environ.get('TUNE_STOP_AT_END') else 'false'))
     if os.environ.get('TUNE_RAMP'):  # the first speed key ramps over this many seconds (the standing start's acceleration)
-        text_shot = text_shot.replace('speed: %s, heading: 0, ramp: 0}' % speed, 'speed: %s, heading: 0, ramp: %s}' % (speed, os.environ['TUNE_RAMP']), 1)
-        text_shot = text_shot.replace('speed: %s, ramp: 0}' % speed, 'speed: %s, ramp: %s}' % (speed, os.environ['TUNE_RAMP']), 1)
+        text_shot = text_shot.replace('ramp: 0}', 'ramp: %s}' % os.environ['TUNE_RAMP'], 1)
     if os.environ.get('TUNE_STANDING'):  # the standing start: at rest, the desired speed ramps up from the first step
         text_shot = text_shot.replace('start: {position: [0, 0], heading: 0, speed: %s}' % speed, 'start: {position: [0, 0], heading: 0, speed: 0}')
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
@@ -211,7 +214,7 @@ def trial(exe, tmp, text, speed, seconds, stand_text=None):
     last_sideways = sum(sideways) / len(sideways) if sideways else 0.0
     last_sideways_max = max(sideways) if sideways else 0.0
     T = t[-1] if t else 0.0
-    if os.environ.get('TUNE_STOP') or os.environ.get('TUNE_STOP_AT_END'):  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
+    if stop_trial():  # the stop: how still, and whether the stand behaviour has it, over the last 2 s
         late = [abs(v) for tt, v in zip(t, vx) if tt >= T - 2.0]
         standing = 1.0 if rows and int(float(rows[-1][-1])) == 6 else 0.0
         return T, (sum(late) / len(late) if late else 0.0), standing
@@ -232,7 +235,7 @@ def score(exe, tmp, text, speeds, seconds):
         return total, detail
     total, detail = 0.0, []
     for v in speeds:
-        if os.environ.get('TUNE_STOP'):  # time without a fall, stillness at the end, ending in 'stand' (weight TUNE_STOP_WEIGHT)
+        if stop_trial():  # time without a fall, stillness at the end, ending in 'stand' (weight TUNE_STOP_WEIGHT)
             T, still, standing = trial(exe, tmp, text, v, seconds)
             w = float(os.environ.get('TUNE_STOP_WEIGHT', '2'))
             total += T - w * still + w * standing
