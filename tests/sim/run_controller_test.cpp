@@ -183,5 +183,28 @@ TEST(RunStandingStart, LeansTakesAWalkingStepAndRuns) {
   EXPECT_LT(std::abs(startX), 0.1);
 }
 
+
+// The standing start's ramp up (run.yaml start_acceleration) is the start's own, not a change
+// of speed to pace (governSpeed()). A shot asking for 3.01 m/s over a 1 s ramp (from the
+// default 3 m/s) runs the same start as one asking for 3 m/s, up to where the ramp up
+// reaches 3 m/s (1.7 s after the first step, past this test's 2.4 s). Before round 11 the
+// 3.01 m/s key paced the start (and leaned it forward), so the acceptance stop's neighbours
+// ran another start than its own trial (docs/running.md, round 11).
+TEST(RunStandingStart, IsNotPacedByASpeedKeysRamp) {
+  const auto comOf = [](const std::string& speed) {
+    const Shot shot = run_testing::runShot("run_standing_start_ramp", 2.4,
+                                           "    start: {speed: 0}\n"
+                                           "    choreography:\n      - {time: 0, speed: " + speed + ", ramp: 1}\n");
+    SimConfig config;
+    config.projectRoot = ATHLETICS_SOURCE_DIR;
+    return runSimulation(shot, config).actors.at(0).com;
+  };
+  const std::vector<double> exact = comOf("3.0"), nudged = comOf("3.01");
+  ASSERT_EQ(exact.size(), nudged.size());
+  ASSERT_GT(exact[exact.size() - 3] - exact[0], 0.5) << "the runner is under way";
+  for (std::size_t i = 0; i < exact.size(); ++i)
+    ASSERT_EQ(exact[i], nudged[i]) << "COM component " << i % 3 << " of sample " << i / 3;
+}
+
 }  // namespace
 }  // namespace athletics::sim

@@ -409,7 +409,13 @@ void RunController::governSpeed(double t, double forwardSpeed, double dt) {
   // within 0.05 m/s of the speed asked for after it; a standing start's ramp up and the stop
   // have their own ramps and are not paced. At a steady speed nothing here acts.
   const double target = choreographySpeed(t);
-  if (stopping_ || handoverTime_ >= 0) pacing_ = false;
+  // The standing start's ramp up (desiredSpeed(): start_acceleration from the first step) is
+  // not a change of speed either, nor is a speed key's ramp that ends within it. (Before this
+  // test, a standing start's key ramping from the default 3 m/s to 3.01 paced the start, and
+  // one to exactly 3 did not: the acceptance stop's neighbours ran another start;
+  // docs/running.md, round 11.)
+  const bool rampingUp = standingStart_ && (firstStepTime_ < 0 || schedule_.base.startAcceleration * (t - firstStepTime_) < target);
+  if (stopping_ || handoverTime_ >= 0 || rampingUp) pacing_ = false;
   else if (choreographySpeed(std::max(0.0, t - 0.01)) != target) pacing_ = true;  // (before 0 it is the start speed, not a ramp)
   else if (std::abs(target - forwardSpeedFiltered_) < 0.05) pacing_ = false;
 }
