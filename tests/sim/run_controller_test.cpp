@@ -183,7 +183,6 @@ TEST(RunStandingStart, LeansTakesAWalkingStepAndRuns) {
   EXPECT_LT(std::abs(startX), 0.1);
 }
 
-
 // The standing start's ramp up (run.yaml start_acceleration) is the start's own, not a change
 // of speed to pace (governSpeed()). A shot asking for 3.01 m/s over a 1 s ramp (from the
 // default 3 m/s) runs the same start as one asking for 3 m/s, up to where the ramp up

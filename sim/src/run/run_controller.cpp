@@ -396,10 +396,14 @@ double RunController::desiredSpeed(double t) const {
   // one, so equation 2 and the speed integral never ask for more than the runner follows, and
   // the by_speed constants, scheduled on this speed, stay those of the gait it runs.
   if (pacing_) speed = pacedSpeed(speed, forwardSpeedFiltered_, p_.speedLeadMax, p_.speedTrailMax);
-  if (standingStart_)  // from a stand: 0 until the first step, then a ramp up
-    speed = std::min(speed, firstStepTime_ < 0 ? 0.0 : schedule_.base.startAcceleration * (t - firstStepTime_));
+  speed = std::min(speed, rampUpSpeed(t));
   if (stopping_) speed = std::min(speed, std::max(0.0, stopFromSpeed_ - p_.stopDeceleration * (t - stopStart_)));
   return speed;
+}
+
+double RunController::rampUpSpeed(double t) const {
+  if (!standingStart_) return Infinity;
+  return firstStepTime_ < 0 ? 0.0 : schedule_.base.startAcceleration * (t - firstStepTime_);  // from a stand: 0 until the first step, then a ramp up
 }
 
 void RunController::governSpeed(double t, double forwardSpeed, double dt) {
@@ -409,12 +413,10 @@ void RunController::governSpeed(double t, double forwardSpeed, double dt) {
   // within 0.05 m/s of the speed asked for after it; a standing start's ramp up and the stop
   // have their own ramps and are not paced. At a steady speed nothing here acts.
   const double target = choreographySpeed(t);
-  // The standing start's ramp up (desiredSpeed(): start_acceleration from the first step) is
-  // not a change of speed either, nor is a speed key's ramp that ends within it. (Before this
-  // test, a standing start's key ramping from the default 3 m/s to 3.01 paced the start, and
-  // one to exactly 3 did not: the acceptance stop's neighbours ran another start;
-  // docs/running.md, round 11.)
-  const bool rampingUp = standingStart_ && (firstStepTime_ < 0 || schedule_.base.startAcceleration * (t - firstStepTime_) < target);
+  // While the standing start's ramp up is below the shot's speed, a key's ramp is no change to
+  // pace either. (Without this test a first key ramping from the default 3 m/s to 3.01 paced
+  // the start, and one to exactly 3 did not; docs/running.md, round 11.)
+  const bool rampingUp = rampUpSpeed(t) < target;
   if (stopping_ || handoverTime_ >= 0 || rampingUp) pacing_ = false;
   else if (choreographySpeed(std::max(0.0, t - 0.01)) != target) pacing_ = true;  // (before 0 it is the start speed, not a ramp)
   else if (std::abs(target - forwardSpeedFiltered_) < 0.05) pacing_ = false;

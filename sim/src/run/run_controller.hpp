@@ -224,6 +224,7 @@ class RunController : public ActorController {
   void upperBodyTargets(const SimTK::State& state);  // computeTargets(): arms (equation 6), trunk, head
   double desiredSpeed(double t) const;
   double choreographySpeed(double t) const;  // m/s, the shot's speed keys (ramped), before the governor, start and stop
+  double rampUpSpeed(double t) const;        // m/s, a standing start's bound: 0 until the first step, then start_acceleration (else ∞)
   void governSpeed(double t, double forwardSpeed, double dt);  // update(): filters the speed, starts and ends the pacing of a change
   double desiredHeading(double t) const;
   void followPath(const SimTK::State& state);  // update(): the heading and lean from the path
