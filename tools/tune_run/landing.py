@@ -48,8 +48,8 @@ def main():
 
     print('    time | COM x      y      z     | vx    vy    | left ankle x  y | right ankle x y | '
           'foot N  L    R | toe N  L    R | heel z L  R    | state')
+    state = column[a + 'state']  # (a one-column channel: no component)
     for row in rows[1::args.every]:
-        state = next(v for k, v in column.items() if k.startswith(a + 'state'))
         print('%8.4f | %7.3f %6.3f %5.3f | %+5.2f %+5.2f | %7.3f %+6.3f | %7.3f %+6.3f | %6.0f %4.0f | %5.0f %4.0f | %6.3f %6.3f | %d' % (
             float(row[0]), value(row, 'com', 'x'), value(row, 'com', 'y'), value(row, 'com', 'z'),
             value(row, 'com_velocity', 'x'), value(row, 'com_velocity', 'y'),
