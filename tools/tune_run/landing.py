@@ -8,8 +8,8 @@ four spheres (heel and ball) and the toe tip (N), each heel's height (m: the med
 sphere's recorded position, -0.01 to -0.02 while the heel carries load, so read it against that)
 and the controller state (its index: `athletics inspect --events` names them).
 
-The toe tips count: round 11 read only the foot spheres and took a foot that stood on its toe
-tip, heel up by 8 cm, for a foot in the air.
+The toe tips count: round 11 read only the foot spheres, and missed that the first foot down
+stood on its toe tip, heel 8 cm up.
 
 usage: landing.py CACHE.h5 FROM TO [EVERY] [--actor NAME] [--exe ATHLETICS]
   FROM TO  seconds; EVERY: print every EVERYth sample (default 6, 25 ms at 240 Hz)
