@@ -1,19 +1,20 @@
 # The man starts from a stand in lane 1 of a 400 m track, accelerates to 4 m/s along the last
-# 22 m of the home straight and runs into the first curve (radius 37.1 m, turning left),
-# followed by a tracking camera. Schema: shots/README.md; the runner and its limits:
-# docs/running.md; the track: docs/props.md.
+# 22 m of the home straight, runs the whole first curve (radius 37.1 m, 180 degrees, turning
+# left) and on down the back straight, followed by a tracking camera. Schema: shots/README.md;
+# the runner and its limits: docs/running.md ("Round 13"); the track: docs/props.md.
 #
 # Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
-# - it does not stop: the stop into a stand holds only in the acceptance shot (3 m/s on a
-#   straight) and its neighbouring constants fall (docs/running.md, "Round 9"), so the path has
-#   stop_at_end: false and the shot ends running;
-# - it ends 10 s in, about 7 m into the curve (the same run holds to at least 16 s, a quarter
-#   of the way round; 10 s keeps the default render short);
-# - it wanders up to ~0.2 m across the lane line.
+# - it does not stop: slowing to 3 m/s at 40 s and stopping at a path end on the back straight
+#   fell, in the stand or the last steps, with the end at x 24, 26, 28, 30, 32, 34 and 36 (it
+#   held once, at x 28, with constants that cost the 5 m/s run; docs/running.md, "Round 13");
+# - it holds at 4 m/s only: the same shot at 3.98 or 4.02 m/s falls in the curve (33.2 s, 24.7 s);
+# - the runner stays within 0.41 m of the lane line after the first 3 s;
+# - 1 200 frames: the default render takes about 50 minutes on two cores (BENCHMARKS.md, ~2.6 s
+#   a frame); `make -f Makefile.shots track_run-preview` or `athletics render --frames` for less.
 # World frame: Z up, ground z = 0, metres, seconds; angles in degrees.
 
 shot: track_run
-frames: [1, 240]             # 10 s at 24 fps
+frames: [1, 1200]            # 50 s at 24 fps
 fps: 24
 
 environment:
@@ -35,10 +36,10 @@ actors:
       position: [62, -0.6]   # m: 0.6 m out from the kerb, 22.4 m before the curve
       speed: 0               # from a standing pose: leans, steps off, accelerates (run.yaml start_*)
     allow_fall: false
-    path:                    # lane 1: along the straight, then the curve about (84.39, 36.5)
-      points: [[62, -0.6], [121.49, -0.6], [121.49, 60]]
-      corner_radius: 37.1    # m: the kerb's 36.5 m + 0.6 m
-      stop_at_end: false
+    path:                    # lane 1: the straight, the curve about (84.39, 36.5), the back straight
+      points: [[62, -0.6], [121.49, -0.6], [121.49, 73.6], [0, 73.6]]
+      corner_radius: 37.1    # m: the kerb's 36.5 m + 0.6 m (both corners: one half circle)
+      stop_at_end: false     # the shot ends running, 36 m before the end of the back straight
     choreography:
       - {time: 0.0, speed: 4.0, ramp: 0}
 
@@ -46,7 +47,7 @@ sim:
   sample_rate: 240           # Hz
   accuracy: 1.0e-3
 
-camera:                      # follows the runner's centre of mass from his right and behind
+camera:                      # follows his centre of mass: from his right and behind on the home straight (the offset is in the world frame: ahead and to his left on the back straight)
   type: tracking
   actor: man
   offset: [-2.5, -6.0, 1.0]  # m, world frame, from the centre of mass

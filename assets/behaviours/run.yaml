@@ -26,6 +26,9 @@ run:
   leg_length_touchdown: 0.845837     # m, hip to ankle at touchdown (fixes z_hh)
   lateral_offset: 0.04           # m, heel lands this far inward of the hip
   stop_lateral_offset: 0.04      # m, the same while stopping (larger: narrower steps)
+  lateral_speed_gain: 0          # s: equation 3's k for the sideways speed error (0: speed_gain's)
+  lateral_stride_mean: 0         # 0-1: that error from the last stride's mean velocity (1) or the current one (0)
+  curve_placement_gain: 0.05        # s^2: on a path, the heel lands outward by this x v^2 kappa (0: off)
   ground_speed_match: -0.103765       # m, extra forward reach early in flight, removed before touchdown (< 0, the search's choice: the foot starts behind and swings forward into the touchdown point)
   foot_pitch_touchdown_deg: -8   # foot to ground at touchdown (< 0: toes up, heel lands first)
   stance_duration_initial: 0.141109  # s, t_s before a stance has been measured
@@ -68,6 +71,7 @@ run:
   roll_gain: 1.0                 # x the lean of a point mass in the curve, atan(v^2 k / g)
   path_lookahead: 3.0            # m: on a path, steer towards the path point this far ahead
   heading_bandwidth: 4.0         # rad/s: desired heading and lean follow the path through this filter
+  path_steer_by_velocity: 0      # 0-1: on a path, the lateral error turns the desired velocity (1) instead of the heading (0)
   # Swing (active leg in flight) and idle leg
   swing_hip_kp: 12.0132             # tune.py
   swing_hip_kd: 0.736039
@@ -168,7 +172,7 @@ by_speed:
     speed_gain: 0.0435741
     placement_actual_attitude: 0.414921
     leg_length_touchdown: 0.852994
-    ground_speed_match: -0.0852119
+    ground_speed_match: 0.08
     stance_duration_initial: 0.108886
     toe_contact_fraction: 0.328871
     thrust_com_ahead: 0.0410287
@@ -192,6 +196,9 @@ by_speed:
     path_lookahead: 2.32493      # on a path: run s3_path4_a (cmaes.py, 16 s from a stand onto a straight path at 4 m/s)
     heading_bandwidth: 3.99271
     roll_gain: 0.65544
+    path_steer_by_velocity: 1
+    lateral_speed_gain: 0.1
+    lateral_stride_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
     speed_integral_gain: 0.157831
     speed_integral_limit: 0.151724
@@ -222,3 +229,4 @@ by_speed:
     path_lookahead: 2.32493      # on a path: the 4.0 set's
     heading_bandwidth: 3.99271
     roll_gain: 0.65544
+    path_steer_by_velocity: 1

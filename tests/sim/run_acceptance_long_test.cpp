@@ -1,5 +1,5 @@
 // Acceptance (issue 4 §3) beyond the steady speeds of run_speed_long_test.cpp: a 90° turn, a
-// speed change, a start from standing with a stop, and a push while running. Long: ctest -L long.
+// speed change, a start from standing with a stop, a push while running and the default shot's run. Long: ctest -L long.
 // Kept honest: they fail until the runner can do it; each reports how far it got.
 // docs/running.md ("Status") says where the runner stands.
 #include <gtest/gtest.h>
@@ -139,6 +139,30 @@ TEST(RunAcceptance, StartFromStandingRunThirtyMetresStopAndStand) {
     ASSERT_EQ(man.stateNames[man.state[i]], "stand") << "at " << run.time[i] << " s";
     ASSERT_LT(std::hypot(man.comVelocity[3 * i], man.comVelocity[3 * i + 1]), 0.1) << "at " << run.time[i] << " s";
   }
+}
+
+// The default shot `track_run` (issue 4 §3): from a stand down the home straight at 4 m/s and
+// round the whole 37.1 m curve onto the back straight, without a fall, within 0.5 m of the lane
+// line once running. (The issue's stop at the end is not in the shot yet: shots/track_run.yaml.)
+TEST(RunAcceptance, DefaultShotTrackRunRunsTheCurve) {
+  const Shot shot = loadShot(std::string(ATHLETICS_SOURCE_DIR) + "/shots/track_run.yaml", ATHLETICS_SOURCE_DIR);
+  bool fell = false;
+  const SimRecording run = runOrReport(shot, fell);
+  ASSERT_FALSE(run.time.empty());
+  const ActorTrack& man = run.actors.at(0);
+  const GroundPath path(shot.actors.at(0).path->waypoints);
+  double worst = 0, s = 0;
+  for (std::size_t i = 0; i < run.time.size(); ++i) {
+    const double* com = &man.com[3 * i];
+    const GroundPath::Projection here = path.project({com[0], com[1]}, s);
+    s = here.s;
+    if (run.time[i] > 3.0) worst = std::max(worst, std::abs(here.lateralError));  // after the standing start's first steps
+  }
+  std::printf("[ track    ] %.1f m along the path, worst lateral error %.2f m (%s)\n", s, worst, fell ? "fell" : "no fall");
+  EXPECT_FALSE(fell);
+  const double curveEnd = 22.4 + M_PI * 37.1 + 2.0;  // the home straight's 22.4 m, the half circle, 2 m more
+  EXPECT_GT(s, curveEnd);
+  EXPECT_LT(worst, 0.5);
 }
 
 // From a standing pose into a run at 3 and at 4 m/s along a straight path: 20 s without a fall,

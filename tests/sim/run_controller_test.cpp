@@ -39,6 +39,27 @@ TEST(RunPathSteering, HeadsForThePathPointTheLookaheadAhead) {
   EXPECT_NEAR(pathSteeringHeading(0.5, -1.0, 3.0), 0.5 + std::atan(1.0 / 3.0), 1e-12);
 }
 
+TEST(RunPathSteering, SplitsTheCorrectionBetweenHeadingAndVelocity) {
+  // By the heading (0): the paper's steering, the desired velocity along the heading.
+  const PathSteering byHeading = pathSteering(0.5, 1.0, 3.0, 0.0);
+  EXPECT_NEAR(byHeading.heading, pathSteeringHeading(0.5, 1.0, 3.0), 1e-12);
+  EXPECT_NEAR(byHeading.velocityAngle, 0.0, 1e-12);
+  // By the velocity (1): the body faces along the path; the velocity turns towards it (right).
+  const PathSteering byVelocity = pathSteering(0.5, 1.0, 3.0, 1.0);
+  EXPECT_NEAR(byVelocity.heading, 0.5, 1e-12);
+  EXPECT_NEAR(byVelocity.velocityAngle, -std::atan(1.0 / 3.0), 1e-12);
+  // Half and half: the world direction of the desired velocity is the same for small errors.
+  const PathSteering half = pathSteering(0.5, 0.1, 3.0, 0.5);
+  EXPECT_NEAR(half.heading + half.velocityAngle, pathSteeringHeading(0.5, 0.1, 3.0), 1e-4);
+}
+
+TEST(RunCurvePlacement, PutsTheHeelOutwardOfTheCurve) {
+  // A left curve (κ > 0) of radius 6 m at 4 m/s: outward is to the right (< 0), 0.1 × 16 / 6 m.
+  EXPECT_NEAR(curvePlacement(0.1, 4.0, 1.0 / 6), -0.1 * 16 / 6, 1e-12);
+  EXPECT_NEAR(curvePlacement(0.1, 4.0, -1.0 / 6), 0.1 * 16 / 6, 1e-12);  // right curve: to the left
+  EXPECT_EQ(curvePlacement(0.1, 4.0, 0.0), 0.0);                          // straight: nothing
+}
+
 TEST(RunCurveLean, LeansIntoTheCurveLikeABalancedPointMass) {
   // 4 m/s on a left turn of radius 6 m: v²/R = 2.667 m/s², lean atan(2.667/9.807) = 15.2°, to the
   // left (negative roll about the heading's x axis).

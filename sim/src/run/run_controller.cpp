@@ -46,6 +46,9 @@ const std::vector<RunField>& runFields() {
     {"leg_length_touchdown", &RunParameters::legLengthTouchdown, false},
     {"lateral_offset", &RunParameters::lateralOffset, false},
     {"stop_lateral_offset", &RunParameters::stopLateralOffset, false},
+    {"lateral_speed_gain", &RunParameters::lateralSpeedGain, false},
+    {"lateral_stride_mean", &RunParameters::lateralStrideMean, false},
+    {"curve_placement_gain", &RunParameters::curvePlacementGain, false},
     {"ground_speed_match", &RunParameters::groundSpeedMatch, false},
     {"foot_pitch_touchdown_deg", &RunParameters::footPitchTouchdown, true},
     {"stance_duration_initial", &RunParameters::stanceDurationInitial, false},
@@ -88,6 +91,7 @@ const std::vector<RunField>& runFields() {
     {"roll_gain", &RunParameters::rollGain, false},
     {"path_lookahead", &RunParameters::pathLookahead, false},
     {"heading_bandwidth", &RunParameters::headingBandwidth, false},
+    {"path_steer_by_velocity", &RunParameters::pathSteerByVelocity, false},
     {"swing_hip_kp", &RunParameters::swingHipKp, false},
     {"swing_hip_kd", &RunParameters::swingHipKd, false},
     {"swing_knee_kp", &RunParameters::swingKneeKp, false},
@@ -241,6 +245,13 @@ double pathSteeringHeading(double pathHeading, double lateralError, double looka
   return pathHeading - std::atan2(lateralError, lookahead);
 }
 
+PathSteering pathSteering(double pathHeading, double lateralError, double lookahead, double byVelocity) {
+  return {pathSteeringHeading(pathHeading, (1 - byVelocity) * lateralError, lookahead),
+          -byVelocity * std::atan2(lateralError, lookahead)};
+}
+
+double curvePlacement(double gain, double speed, double curvature) { return -gain * speed * speed * curvature; }
+
 double curveLean(double speed, double curvature) {
   return -std::atan(speed * speed * curvature / kGravity);
 }
@@ -370,7 +381,7 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
     const athletics::Vec3& start = actor.actor->startPosition;
     const GroundPath::Projection here = path_->project({start[0], start[1]});
     pathS_ = here.s;
-    pathHeading_.reset(pathSteeringHeading(here.headingRad, here.lateralError, p_.pathLookahead), 0);
+    pathHeading_.reset(pathSteering(here.headingRad, here.lateralError, p_.pathLookahead, p_.pathSteerByVelocity).heading, 0);
   }
   for (std::size_t i = 0; i < n; ++i) {
     angle_[i].reset(target_[i], 0);
@@ -479,7 +490,11 @@ void RunController::followPath(const SimTK::State& state) {
     // heading that far ahead, so the runner turns with the corner instead of after it.
     const double lagDistance = desiredSpeed(t) * 2 / p_.headingBandwidth;
     const double aheadHeading = here.headingRad + (path_->at(pathS_ + lagDistance).headingRad - path_->at(pathS_).headingRad);
-    pathHeading_.step(pathSteeringHeading(aheadHeading, here.lateralError, p_.pathLookahead), t, p_.headingBandwidth);
+    // The lateral error steers the heading, or (path_steer_by_velocity) only the desired
+    // velocity of equations 2–3, so that the body keeps facing along the path while it corrects.
+    const PathSteering steering = pathSteering(aheadHeading, here.lateralError, p_.pathLookahead, p_.pathSteerByVelocity);
+    pathHeading_.step(steering.heading, t, p_.headingBandwidth);
+    steeringAngle_ = steering.velocityAngle;
     // Lean for the curvature a little ahead (about one step), so the lean is there on entry.
     curvature = path_->at(pathS_ + 0.5 * desiredSpeed(t) * stanceEstimate_ * 2).curvature;
   }
@@ -637,8 +652,22 @@ void RunController::computeTargets(const SimTK::State& state) {
   if (st == kFlight) {
     // Equations 2–3 in the heading frame (θ = 0 there), then the leg length at touchdown gives
     // z_hh and the leg's inverse kinematics the hip and knee.
-    Vec2 hh = footPlacement(stanceEstimate_, Vec2(velocity[0], velocity[1]), Vec2(desiredSpeed(t), 0), 0, footLength_,
+    const Vec2 desiredVelocity = desiredSpeed(t) * Vec2(std::cos(steeringAngle_), std::sin(steeringAngle_));
+    Vec2 hh = footPlacement(stanceEstimate_, Vec2(velocity[0], velocity[1]), desiredVelocity, 0, footLength_,
                             stopping_ ? p_.stopSpeedGain : p_.speedGain);
+    // Equation 3's sideways term, optionally with its own gain and from the last stride's mean
+    // velocity: the velocity of one flight swings sideways with every step (the wide gait), and
+    // a correction of that swing widens the next step instead of steering the run.
+    if (!stopping_ && (p_.lateralSpeedGain > 0 || p_.lateralStrideMean > 0)) {
+      double vy = velocity[1];
+      if (p_.lateralStrideMean > 0 && liftoffTimes_[0] >= 0 && liftoffTimes_[1] > liftoffTimes_[0]) {
+        const Vec2 d = (comAtLiftoff_[1] - comAtLiftoff_[0]) / (liftoffTimes_[1] - liftoffTimes_[0]);
+        const double strideVy = -std::sin(heading) * d[0] + std::cos(heading) * d[1];
+        vy = (1 - p_.lateralStrideMean) * vy + p_.lateralStrideMean * strideVy;
+      }
+      const double ky = p_.lateralSpeedGain > 0 ? p_.lateralSpeedGain : p_.speedGain;
+      hh[1] += ky * (vy - desiredVelocity[1]) - p_.speedGain * (velocity[1] - desiredVelocity[1]);
+    }
     // Ground speed matching: reach further forward early in flight, back just before touchdown.
     const double height = com.position[2] - comTouchdownHeight_;
     const double vz = velocity[2];
@@ -656,6 +685,15 @@ void RunController::computeTargets(const SimTK::State& state) {
     // A stopping runner's steps are narrower: each stance off the COM's line pushes it sideways,
     // and the stop's last landing cannot take out a sideways speed (docs/running.md, round 9).
     hh[1] -= side[a] * (stopping_ ? p_.stopLateralOffset : p_.lateralOffset);
+    // In a curve the ground force must tilt into it by atan(v²κ/g): the heel lands outward
+    // (curvePlacement), κ the path's curvature where the coming stance will be (half a stance
+    // past the predicted touchdown). Equation 3's speed term alone supplies this only once the
+    // velocity lags the desired heading, which is what made the runner cut into curves.
+    if (path_ && p_.curvePlacementGain != 0) {
+      const double v = Vec2(velocity[0], velocity[1]).norm();
+      const double kappa = path_->at(pathS_ + v * (toTouchdown + 0.5 * stanceEstimate_)).curvature;
+      hh[1] += curvePlacement(p_.curvePlacementGain, v, kappa);
+    }
     // In the pelvis frame of the desired attitude, not the actual one: tying the swing leg to
     // the actual pitch feeds back positively in flight (the leg flexes as the body pitches
     // forward, which pitches the body further forward).
@@ -1053,6 +1091,10 @@ void RunController::update(const SimTK::State& state) {
         if (stanceDurations_.size() > 1)
           stanceEstimate_ = std::clamp(stance, 0.5 * p_.stanceDurationInitial, 2 * p_.stanceDurationInitial);
         liftoffTime_ = t;
+        comAtLiftoff_[0] = comAtLiftoff_[1];
+        liftoffTimes_[0] = liftoffTimes_[1];
+        comAtLiftoff_[1] = Vec2(com.position[0], com.position[1]);
+        liftoffTimes_[1] = t;
         const int leaving = active_;
         active_ = 1 - active_;
         alphaLo_[0] = angle_[legs_[leaving].hipPitch].at(t);

@@ -34,6 +34,9 @@ struct RunParameters {
   double legLengthTouchdown = 0.84;  // m, hip to ankle at touchdown (gives z_hh)
   double lateralOffset = 0.04;       // m, the heel lands this much inward of the hip
   double stopLateralOffset = 0.04;   // m, the same while stopping (narrower steps)
+  double lateralSpeedGain = 0;       // s, equation 3's k for the sideways speed error (0: speed_gain's)
+  double lateralStrideMean = 0;      // 0-1: equation 3's speed error from the mean velocity over the last stride (1) or the current one (0)
+  double curvePlacementGain = 0;     // s², on a path: the heel lands outward by this × v²κ (κ where the coming stance is; h/g ≈ 0.1 leans the ground force into the curve)
   double groundSpeedMatch = 0.08;    // m, extra forward reach of the swing foot early in flight
   double footPitchTouchdown = -0.15; // rad, foot angle to the ground at touchdown (< 0: toes up)
   double stanceDurationInitial = 0.22; // s, t_s before the first stance has been measured
@@ -73,6 +76,7 @@ struct RunParameters {
   double touchdownPitchGain = 0;     // per stance: the stance pitch target moves back by this × the pitch error at touchdown (integral)
   double rollGain = 0.0;             // × the lean of a point mass in the curve, atan(v²κ/g): roll into curves
   double pathLookahead = 3.0;        // m: on a path, steer towards the point this far ahead (lateral error → heading)
+  double pathSteerByVelocity = 0;    // 0-1: on a path, the lateral error turns the desired velocity (1) instead of the heading (0)
   double headingBandwidth = 4.0;     // rad/s: the desired heading follows the path's through this filter
   // Swing and idle legs.
   double swingHipKp = 6, swingHipKd = 0.4;       // per kg
@@ -158,6 +162,21 @@ RunParameters loadRunParameters(const std::string& path);  // the base set
 // Steering onto a path: the heading towards the path point `lookahead` metres ahead of the
 // closest point, from the path's heading there and the runner's lateral offset (> 0: left of it).
 double pathSteeringHeading(double pathHeading, double lateralError, double lookahead);
+
+// The same steering split between the heading and the desired velocity (path_steer_by_velocity,
+// w in 0-1): the heading takes (1 - w) of the lateral error, and the desired velocity of
+// equations 2-3 turns from that heading by the rest (w = 1: the body keeps facing along the
+// path and corrects by stepping sideways, as Raibert's hoppers do).
+struct PathSteering {
+  double heading;        // rad, the desired heading's target
+  double velocityAngle;  // rad, the desired velocity's direction from that heading
+};
+PathSteering pathSteering(double pathHeading, double lateralError, double lookahead, double byVelocity);
+
+// The heel's sideways offset (m, heading frame, > 0 to the left) that leans the ground force
+// into a curve of signed curvature κ (> 0 turns left) at speed v: -gain v²κ, outward; for an
+// inverted pendulum of height h the balanced offset is h v²κ/g (gain h/g ≈ 0.1 s²).
+double curvePlacement(double gain, double speed, double curvature);
 
 // The roll (rad, about the heading's x axis; < 0 leans left) of a point mass balanced in a
 // curve of signed curvature κ (> 0 turns left) at speed v: tan φ = v²κ/g, into the curve.
@@ -254,6 +273,8 @@ class RunController : public ActorController {
   double comTouchdownHeight_ = 0.95;  // m, COM height at the last touchdown
   double thrustScale_ = 1.0;          // push-off regulation: × ankle thrust angle and stiffness
   double vzLiftoff_ = 0;              // m/s, at the last liftoff
+  Vec2 comAtLiftoff_[2];              // m, the COM's ground-plane place at the last two liftoffs ([1] the latest)
+  double liftoffTimes_[2] = {-1, -1}; // s, their times (< 0: none yet)
   double comLiftoffHeight_ = -1;      // m, COM height at the last liftoff (< 0: not yet)
   StandController stand_;             // takes over at the end of a stop
   bool standingStart_ = false;        // start.speed 0: the set phase (kStart) comes first
@@ -270,6 +291,7 @@ class RunController : public ActorController {
   std::optional<GroundPath> path_;   // the shot's path, if any
   double pathS_ = 0;                  // m, arc length of the runner's projection on it
   Filtered pathHeading_;              // rad, desired heading on a path (continuous, unwrapped)
+  double steeringAngle_ = 0;          // rad, the desired velocity's direction from the desired heading (path_steer_by_velocity)
   double speedErrorIntegral_ = 0;     // m, ∫(ẋ − ẋd) dt along the heading
   double forwardSpeedFiltered_ = 0;   // m/s, the COM's forward speed through a first-order low-pass (a stride's ripple out)
   double lastReference_ = -1, referenceRate_ = 0;  // m/s, m/s²: desiredSpeed at the last update, its filtered rate
