@@ -27,7 +27,7 @@ run:
   lateral_offset: 0.04           # m, heel lands this far inward of the hip
   stop_lateral_offset: 0.04      # m, the same while stopping (larger: narrower steps)
   lateral_speed_gain: 0          # s: equation 3's k for the sideways speed error (0: speed_gain's)
-  lateral_stride_mean: 0         # 0-1: that error from the last stride's mean velocity (1) or the current one (0)
+  lateral_step_mean: 0           # 0-1: that error from the mean velocity between the last two liftoffs (1) or the current one (0)
   curve_placement_gain: 0.05        # s^2: on a path, the heel lands outward by this x v^2 kappa (0: off)
   ground_speed_match: -0.103765       # m, extra forward reach early in flight, removed before touchdown (< 0, the search's choice: the foot starts behind and swings forward into the touchdown point)
   foot_pitch_touchdown_deg: -8   # foot to ground at touchdown (< 0: toes up, heel lands first)
@@ -198,7 +198,7 @@ by_speed:
     roll_gain: 0.65544
     path_steer_by_velocity: 1
     lateral_speed_gain: 0.1
-    lateral_stride_mean: 1
+    lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
     speed_integral_gain: 0.157831
     speed_integral_limit: 0.151724

@@ -47,7 +47,7 @@ const std::vector<RunField>& runFields() {
     {"lateral_offset", &RunParameters::lateralOffset, false},
     {"stop_lateral_offset", &RunParameters::stopLateralOffset, false},
     {"lateral_speed_gain", &RunParameters::lateralSpeedGain, false},
-    {"lateral_stride_mean", &RunParameters::lateralStrideMean, false},
+    {"lateral_step_mean", &RunParameters::lateralStepMean, false},
     {"curve_placement_gain", &RunParameters::curvePlacementGain, false},
     {"ground_speed_match", &RunParameters::groundSpeedMatch, false},
     {"foot_pitch_touchdown_deg", &RunParameters::footPitchTouchdown, true},
@@ -655,15 +655,16 @@ void RunController::computeTargets(const SimTK::State& state) {
     const Vec2 desiredVelocity = desiredSpeed(t) * Vec2(std::cos(steeringAngle_), std::sin(steeringAngle_));
     Vec2 hh = footPlacement(stanceEstimate_, Vec2(velocity[0], velocity[1]), desiredVelocity, 0, footLength_,
                             stopping_ ? p_.stopSpeedGain : p_.speedGain);
-    // Equation 3's sideways term, optionally with its own gain and from the last stride's mean
-    // velocity: the velocity of one flight swings sideways with every step (the wide gait), and
-    // a correction of that swing widens the next step instead of steering the run.
-    if (!stopping_ && (p_.lateralSpeedGain > 0 || p_.lateralStrideMean > 0)) {
+    // Equation 3's sideways term, optionally with its own gain and from the mean velocity of the
+    // last step (liftoff to liftoff: a stance and a flight): the velocity of one flight swings
+    // sideways with every step (the wide gait), and correcting that swing widens the next step
+    // instead of steering the run.
+    if (!stopping_ && (p_.lateralSpeedGain > 0 || p_.lateralStepMean > 0)) {
       double vy = velocity[1];
-      if (p_.lateralStrideMean > 0 && liftoffTimes_[0] >= 0 && liftoffTimes_[1] > liftoffTimes_[0]) {
+      if (p_.lateralStepMean > 0 && liftoffTimes_[0] >= 0 && liftoffTimes_[1] > liftoffTimes_[0]) {
         const Vec2 d = (comAtLiftoff_[1] - comAtLiftoff_[0]) / (liftoffTimes_[1] - liftoffTimes_[0]);
-        const double strideVy = -std::sin(heading) * d[0] + std::cos(heading) * d[1];
-        vy = (1 - p_.lateralStrideMean) * vy + p_.lateralStrideMean * strideVy;
+        const double stepVy = -std::sin(heading) * d[0] + std::cos(heading) * d[1];
+        vy = (1 - p_.lateralStepMean) * vy + p_.lateralStepMean * stepVy;
       }
       const double ky = p_.lateralSpeedGain > 0 ? p_.lateralSpeedGain : p_.speedGain;
       hh[1] += ky * (vy - desiredVelocity[1]) - p_.speedGain * (velocity[1] - desiredVelocity[1]);

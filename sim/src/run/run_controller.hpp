@@ -35,7 +35,7 @@ struct RunParameters {
   double lateralOffset = 0.04;       // m, the heel lands this much inward of the hip
   double stopLateralOffset = 0.04;   // m, the same while stopping (narrower steps)
   double lateralSpeedGain = 0;       // s, equation 3's k for the sideways speed error (0: speed_gain's)
-  double lateralStrideMean = 0;      // 0-1: equation 3's speed error from the mean velocity over the last stride (1) or the current one (0)
+  double lateralStepMean = 0;        // 0-1: equation 3's sideways error from the mean velocity between the last two liftoffs (1) or the current one (0)
   double curvePlacementGain = 0;     // s², on a path: the heel lands outward by this × v²κ (κ where the coming stance is; h/g ≈ 0.1 leans the ground force into the curve)
   double groundSpeedMatch = 0.08;    // m, extra forward reach of the swing foot early in flight
   double footPitchTouchdown = -0.15; // rad, foot angle to the ground at touchdown (< 0: toes up)
