@@ -28,7 +28,7 @@ run:
   stop_lateral_offset: 0.04      # m, the same while stopping (larger: narrower steps)
   lateral_speed_gain: 0          # s: equation 3's k for the sideways speed error (0: speed_gain's)
   lateral_step_mean: 0           # 0-1: that error from the mean velocity between the last two liftoffs (1) or the current one (0)
-  curve_placement_gain: 0.05        # s^2: on a path, the heel lands outward by this x v^2 kappa (0: off)
+  curve_placement_gain: 0.05     # s^2: on a path, the heel lands outward by this x v^2 kappa (0: off); 0.05 by hand on track_run's curve (0 and 0.1 fall; docs/running.md round 13)
   ground_speed_match: -0.103765       # m, extra forward reach early in flight, removed before touchdown (< 0, the search's choice: the foot starts behind and swings forward into the touchdown point)
   foot_pitch_touchdown_deg: -8   # foot to ground at touchdown (< 0: toes up, heel lands first)
   stance_duration_initial: 0.141109  # s, t_s before a stance has been measured
@@ -172,7 +172,7 @@ by_speed:
     speed_gain: 0.0435741
     placement_actual_attitude: 0.414921
     leg_length_touchdown: 0.852994
-    ground_speed_match: 0.08
+    ground_speed_match: 0.08     # round 13 by hand: 40 s runs at 3.97-4.02 m/s hold 6/6 (the CMA-ES's -0.085: 1/6; docs/running.md)
     stance_duration_initial: 0.108886
     toe_contact_fraction: 0.328871
     thrust_com_ahead: 0.0410287
@@ -196,8 +196,8 @@ by_speed:
     path_lookahead: 2.32493      # on a path: run s3_path4_a (cmaes.py, 16 s from a stand onto a straight path at 4 m/s)
     heading_bandwidth: 3.99271
     roll_gain: 0.65544
-    path_steer_by_velocity: 1
-    lateral_speed_gain: 0.1
+    path_steer_by_velocity: 1    # round 13 by hand, on the suite's path scenarios (docs/running.md)
+    lateral_speed_gain: 0.1      # round 13: the standing start at 4 m/s within 0.26 m of its path
     lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
     speed_integral_gain: 0.157831
@@ -229,4 +229,4 @@ by_speed:
     path_lookahead: 2.32493      # on a path: the 4.0 set's
     heading_bandwidth: 3.99271
     roll_gain: 0.65544
-    path_steer_by_velocity: 1
+    path_steer_by_velocity: 1    # round 13 (the lateral keys of the 4.0 set fail the 5 m/s run here)
