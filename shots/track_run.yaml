@@ -1,13 +1,15 @@
 # The man starts from a stand in lane 1 of a 400 m track, accelerates to 4 m/s along the last
 # 22 m of the home straight, runs the whole first curve (radius 37.1 m, 180 degrees, turning
 # left) and on down the back straight, followed by a tracking camera. Schema: shots/README.md;
-# the runner and its limits: docs/running.md ("Round 13"); the track: docs/props.md.
+# the runner and its limits: docs/running.md ("Round 13", "Round 14"); the track: docs/props.md.
 #
 # Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
 # - it does not stop: slowing to 3 m/s at 40 s and stopping at a path end on the back straight
 #   fell, in the stand or the last steps, with the end at x 24, 26, 28, 30, 32, 34 and 36 (it
-#   held once, at x 28, with constants that cost the 5 m/s run; docs/running.md, "Round 13");
-# - it holds at 4 m/s only: the same shot at 3.98 or 4.02 m/s falls in the curve (33.2 s, 24.7 s);
+#   held once, at x 28, with constants that cost the 5 m/s run; docs/running.md, "Round 13";
+#   round 13's constants, not re-run with round 14's);
+# - at 3.96-4.04 m/s the same shot runs its 50 s too, but strays up to 0.73 m from the lane line
+#   (docs/running.md, "Round 14");
 # - the runner stays within 0.41 m of the lane line after the first 3 s;
 # - 1 200 frames: the default render takes about 50 minutes on two cores (BENCHMARKS.md, ~2.6 s
 #   a frame); `make -f Makefile.shots track_run-preview` or `athletics render --frames` for less.

@@ -28,7 +28,7 @@ run:
   stop_lateral_offset: 0.04      # m, the same while stopping (larger: narrower steps)
   lateral_speed_gain: 0          # s: equation 3's k for the sideways speed error (0: speed_gain's)
   lateral_step_mean: 0           # 0-1: that error from the mean velocity between the last two liftoffs (1) or the current one (0)
-  curve_placement_gain: 0.05     # s^2: on a path, the heel lands outward by this x v^2 kappa (0: off); 0.05 by hand on track_run's curve (0 and 0.1 fall; docs/running.md round 13)
+  curve_placement_gain: 0.08     # s^2: on a path, the heel lands outward by this x v^2 kappa (0: off); round 14 by hand on the suite's corners, 7 nudges each: 0.05/0.065/0.08/0.09 hold 10/11/12/11 of 21 (docs/running.md)
   ground_speed_match: -0.103765       # m, extra forward reach early in flight, removed before touchdown (< 0, the search's choice: the foot starts behind and swings forward into the touchdown point)
   foot_pitch_touchdown_deg: -8   # foot to ground at touchdown (< 0: toes up, heel lands first)
   stance_duration_initial: 0.141109  # s, t_s before a stance has been measured
@@ -186,7 +186,7 @@ by_speed:
     knee_thrust_deg: 22.8541
     knee_thrust_weight: 1.35868
     liftoff_vz: 0.790061
-    touchdown_pitch_gain: -0.00821698
+    touchdown_pitch_gain: 0      # round 14 by hand: the CMA-ES's -0.0082 integrated the pitch error the wrong way (11 -> 33 deg over 51 s, then a fall); 0.01-0.03 slow the run to 3.2-3.6 m/s (docs/running.md)
     body_pitch_deg: 8.93448
     swing_hip_kp: 9.81688
     swing_hip_kd: 1.21374

@@ -58,6 +58,7 @@ struct Run {
   double wall = 0;                 // s, the whole runSimulation call (model load included)
   double reached = 0;              // s simulated (the shot's duration, or the fall)
   std::string failure;             // the stage's message if it stopped
+  std::string inputError;          // the stage's message if it rejected its input (run.yaml, the shot)
   std::string integratorStats;     // the stage's ATHLETICS_SIM_STATS line (runs that finish)
   std::vector<std::pair<double, double>> progress;  // (simulated s, wall s) per sample
 };
@@ -82,6 +83,10 @@ Run simulate(const athletics::Shot& shot, const std::string& dir) {
     run.recording = athletics::runSimulation(shot, config);
   } catch (const athletics::RunError& error) {
     run.failure = error.what();
+  } catch (const athletics::InputError& error) {
+    // Caught here, not in main: stderr is still the statistics file, and the message must
+    // reach the terminal once it is restored.
+    run.inputError = error.what();
   }
   run.wall = secondsSince(begin);
   std::fflush(stderr);
@@ -164,8 +169,12 @@ int main(int argc, char** argv) {
 
   std::printf("run at %.2f m/s, %.1f s requested, the man (runner)\n", speed, seconds);
   const Run upright = simulate(runShot(seconds, speed, false), dir);
-  const Run whole = uprightOnly ? Run{} : simulate(runShot(seconds, speed, true), dir);
+  const Run whole = uprightOnly || !upright.inputError.empty() ? Run{} : simulate(runShot(seconds, speed, true), dir);
   std::filesystem::remove_all(dir);
+  if (!upright.inputError.empty()) {
+    std::fprintf(stderr, "bench_sim_run: %s\n", upright.inputError.c_str());
+    return 2;
+  }
 
   bool audits = true;
   std::printf("1. allow_fall: false (the stage stops at a fall)\n");
