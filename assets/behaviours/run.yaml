@@ -186,7 +186,7 @@ by_speed:
     knee_thrust_deg: 22.8541
     knee_thrust_weight: 1.35868
     liftoff_vz: 0.790061
-    touchdown_pitch_gain: 0      # round 14 by hand: the CMA-ES's -0.0082 integrated the pitch error the wrong way (11 -> 33 deg over 51 s, then a fall); 0.01-0.03 slow the run to 3.2-3.6 m/s (docs/running.md)
+    touchdown_pitch_gain: 0      # round 14 by hand: the CMA-ES's -0.0082 integrated the pitch error the wrong way (12 -> 33 deg over 51 s, then a fall); 0.01-0.03 slow the run to 3.2-3.6 m/s (docs/running.md)
     body_pitch_deg: 8.93448
     swing_hip_kp: 9.81688
     swing_hip_kd: 1.21374
