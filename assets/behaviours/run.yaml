@@ -17,12 +17,6 @@ run:
   # leans by acceleration_lean_gain x atan(a/g), a the rate of that paced speed. Chosen by hand
   # from 5-trial ensembles (start speed 2.98-3.02, docs/running.md round 7): 3 -> 4 -> 3 m/s
   # held 0/5 unpaced, 5/5 with these; 4 -> 3 m/s 1/5 unpaced, 5/5.
-  # When the change begins, speed_neutral_at_change of the integral's share of the placement
-  # becomes a fixed offset, and the integral starts the change with its whole limit. Round 15 by
-  # hand (3 -> 4 -> 3, 8 start speeds): 0 reaches 4 m/s in 0 of 8 (3.38-3.42), 0.5 in 6 (one of
-  # them surges to 4.6 m/s and falls), 1 overshoots to 4.1-5.1 m/s in all 8 and 3 fall
-  # (docs/running.md, "Round 15"). Runs without a change of speed are unchanged, bit for bit.
-  speed_neutral_at_change: 0.5   # 0-1
   speed_lead_max: 10             # m/s (10: off; 0.3-0.8 stalled the runner below the new speed)
   speed_trail_max: 0.1           # m/s (0.15: 4 -> 3 held 4/5; 0.3: 2/5)
   acceleration_lean_gain: 0.5    # x atan(a/g) (1: 3/5 in 4 -> 3; 2: 0/5)

@@ -38,7 +38,6 @@ const std::vector<RunField>& runFields() {
     {"speed_gain", &RunParameters::speedGain, false},
     {"speed_integral_gain", &RunParameters::speedIntegralGain, false},
     {"speed_integral_limit", &RunParameters::speedIntegralLimit, false},
-    {"speed_neutral_at_change", &RunParameters::speedNeutralAtChange, false},
     {"speed_lead_max", &RunParameters::speedLeadMax, false},
     {"speed_trail_max", &RunParameters::speedTrailMax, false},
     {"acceleration_lean_gain", &RunParameters::accelerationLeanGain, false},
@@ -451,7 +450,6 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
       stopStart_ = t;
       stopping_ = true;
       speedErrorIntegral_ = 0;
-      neutralOffset_ = 0;
     }
     return;
   }
@@ -683,7 +681,6 @@ void RunController::computeTargets(const SimTK::State& state) {
     // Integral action on the speed error: equation 2's proportional term leaves a steady-state
     // error (each stance loses energy the foot placement does not know about).
     hh[0] += std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit);
-    hh[0] += neutralOffset_;
     // The stop's walking steps begin: the heel to the capture point (capturePlacement).
     if (stopping_ && Vec2(velocity[0], velocity[1]).norm() < p_.stopFinalSpeed) hh[0] = capturePlacement(velocity[0], com.position[2]);
     // A stopping runner's steps are narrower: each stance off the COM's line pushes it sideways,
@@ -906,17 +903,7 @@ void RunController::update(const SimTK::State& state) {
   {
     const Rotation headingFromWorld(-desiredHeading(t), ZAxis);
     const double forward = (headingFromWorld * com.velocity)[0];
-    const bool wasPacing = pacing_;
     governSpeed(t, forward, dt);
-    // When a change of speed begins, the speed integral's share of the placement so far is the
-    // old speed's neutral point (at a steady 3 m/s it settles at -0.115 m, and at 4 m/s it sits
-    // at its limit: round 14), not a speed error of the change. Handed to the neutral offset,
-    // the placement stays where it is and the integral starts the change with all of its ±limit.
-    if (pacing_ && !wasPacing && p_.speedIntegralGain > 0) {
-      const double handed = p_.speedNeutralAtChange * p_.speedIntegralGain * speedErrorIntegral_;
-      neutralOffset_ += handed;
-      speedErrorIntegral_ -= handed / p_.speedIntegralGain;
-    }
     // Lean into a paced change of speed as into a curve: a point mass accelerating at a needs
     // its ground force tilted by atan(a/g) (the pitch counterpart of roll_gain's lean into
     // curves), a being the rate of the paced speed asked for (braking: a lean back).
@@ -1021,7 +1008,6 @@ void RunController::update(const SimTK::State& state) {
         touchdownTime_ = t - 0.5 * stanceEstimate_;
         comLiftoffHeight_ = com.position[2];
         speedErrorIntegral_ = 0;
-        neutralOffset_ = 0;
         alphaLo_[0] = angle_[legs_[1].hipPitch].at(t);
         betaLo_[0] = angle_[legs_[0].hipPitch].at(t);
         kneeRest_ = dofAngle(state, legs_[0].knee);

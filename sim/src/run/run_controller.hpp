@@ -26,7 +26,6 @@ struct RunParameters {
   double speedGain = 0.06;           // k, s: hip-to-heel offset per m/s of speed error
   double speedIntegralLimit = 0.15;  // m, the integral's share of the placement is clamped to ± this (anti-windup)
   double speedIntegralGain = 0;      // 1/s: hip-to-heel offset per m of accumulated speed error (∫(ẋ − ẋd) dt), not in the paper
-  double speedNeutralAtChange = 0;   // 0–1: share of the integral's placement handed to the neutral offset when a change of speed begins
   double speedLeadMax = 10;          // m/s: while a change of speed is paced, the speed asked for is at most this above the measured one (10: off)
   double speedTrailMax = 10;         // m/s: ... and at most this below it (10: off)
   double accelerationLeanGain = 0;   // × atan(a/g), a the rate of the paced speed asked for: the stance pitch target leans into it
@@ -294,7 +293,6 @@ class RunController : public ActorController {
   Filtered pathHeading_;              // rad, desired heading on a path (continuous, unwrapped)
   double steeringAngle_ = 0;          // rad, the desired velocity's direction from the desired heading (path_steer_by_velocity)
   double speedErrorIntegral_ = 0;     // m, ∫(ẋ − ẋd) dt along the heading
-  double neutralOffset_ = 0;          // m, hip-to-heel: the speed integral's share when the last change of speed began (speed_neutral_at_change)
   double forwardSpeedFiltered_ = 0;   // m/s, the COM's forward speed through a first-order low-pass (a stride's ripple out)
   double lastReference_ = -1, referenceRate_ = 0;  // m/s, m/s²: desiredSpeed at the last update, its filtered rate
   double accelerationLean_ = 0;       // rad, acceleration_lean_gain's pitch
