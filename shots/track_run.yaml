@@ -4,10 +4,10 @@
 # the runner and its limits: docs/running.md ("Round 13", "Round 14"); the track: docs/props.md.
 #
 # Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
-# - it does not stop: slowing to 3 m/s at 40 s and stopping at a path end on the back straight
-#   fell, in the stand or the last steps, with the end at x 24, 26, 28, 30, 32, 34 and 36 (it
-#   held once, at x 28, with constants that cost the 5 m/s run; docs/running.md, "Round 13";
-#   round 13's constants, not re-run with round 14's);
+# - it does not stop: stopping from 4 m/s at a path end on the back straight (x 30) falls at
+#   every start speed 3.96-4.04 m/s, while braking or (at 4.00) 1.1 s after the stand takes
+#   over; slowing to 3 m/s first, at 40 or 43 s, falls in that change (docs/running.md,
+#   "Round 13" and "Round 15"; `tools/tune_run/track.py --stop-at 30 --seconds 65`);
 # - at 3.96-4.04 m/s the same shot runs its 50 s too, but strays up to 0.73 m from the lane line
 #   (docs/running.md, "Round 14");
 # - the runner stays within 0.41 m of the lane line after the first 3 s;
