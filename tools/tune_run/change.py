@@ -36,11 +36,12 @@ def one(exe, text, top, seconds, d):
     if not os.path.exists(cache): return d, 0.0, 0.0, 0.0
     csv_text = subprocess.run([exe, 'inspect', cache, '--csv', 'actors/man/com_velocity'], capture_output=True, text=True, check=True).stdout
     rows = [(float(r[0]), float(r[1])) for r in list(csv.reader(io.StringIO(csv_text)))[1:]]
-    fastest = 0.0
-    for i, (t0, _) in enumerate(rows):
-        if t0 < 4 or t0 + 1 > 10: continue
-        window = [vx for t, vx in rows[i:] if t < t0 + 1]
-        fastest = max(fastest, sum(window) / len(window))
+    # The fastest mean over a 1 s window starting in 4-9 s (a running sum over the samples).
+    fastest, end, total = 0.0, 0, 0.0
+    for start, (t0, _) in enumerate(rows):
+        while end < len(rows) and rows[end][0] < t0 + 1: total += rows[end][1]; end += 1
+        if 4 <= t0 and t0 + 1 <= 10: fastest = max(fastest, total / (end - start))
+        total -= rows[start][1]
     last = [vx for t, vx in rows if t >= rows[-1][0] - 3]
     return d, ran, fastest, sum(last) / len(last)
 
