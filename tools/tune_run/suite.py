@@ -9,7 +9,8 @@ private project root), and prints for each: how long it ran, its measure, and wh
 
 usage: suite.py [--yaml run.yaml] [--set KEY=VALUE ...] [--only NAME,NAME] [--jobs 2]
                 [--exe build-run/bin/athletics] [--nudges -0.01,0,0.01,0.02]
-KEY may name a by_speed entry's constant as vSPEED:KEY (tune.py). Exit code 0 whatever holds.
+KEY may name a by_speed entry's constant as vSPEED:KEY (tune.py), or stand.yaml's as stand.KEY
+(try.py). Exit code 0 whatever holds.
 
 Scenarios (speed m/s, seconds; "holds" = no fall to the end and the criterion):
   speed_2.5 … speed_5.0   running start, straight, 20 s: mean vx over the last 10 s within 3 %
@@ -24,7 +25,7 @@ Scenarios (speed m/s, seconds; "holds" = no fall to the end and the criterion):
 --nudges D,D,...: each scenario at speed + D for each D (the start and the speed asked for, as
 ensemble.py), and a count of how many hold per scenario: the measure of robustness (round 10).
 """
-import argparse, math, os, subprocess, sys
+import argparse, json, math, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -64,14 +65,17 @@ def nudge(scenario, d):
     return name + '%+g' % d, speed + d, seconds, env, kind
 
 
-def run_one(exe, text, scenario):
-    """One scenario in a child process (tune.trial reads its settings from the environment)."""
+def run_one(exe, text, scenario, stand_text=None):
+    """One scenario in a child process (tune.trial reads its settings from the environment);
+    stand_text: stand.yaml's text, if not the tree's."""
     name, speed, seconds, env, kind = scenario
-    code = ('import os, sys, tempfile; sys.path.insert(0, %r); import tune\n'
-            'r = tune.trial(%r, tempfile.mkdtemp(prefix="suite_"), sys.stdin.read(), %r, %r)\n'
+    code = ('import json, os, sys, tempfile; sys.path.insert(0, %r); import tune\n'
+            'run_text, stand_text = json.load(sys.stdin)\n'
+            'r = tune.trial(%r, tempfile.mkdtemp(prefix="suite_"), run_text, %r, %r, stand_text)\n'
             'print(*r, getattr(tune, "last_sideways_max", 0.0))') % (HERE, exe, speed, float(seconds))
     child_env = dict(os.environ, TUNE_NICE=os.environ.get('TUNE_NICE', '0'), **env)
-    out = subprocess.run([sys.executable, '-c', code], input=text, capture_output=True, text=True, env=child_env).stdout.split()
+    out = subprocess.run([sys.executable, '-c', code], input=json.dumps([text, stand_text]), capture_output=True, text=True,
+                         env=child_env).stdout.split()
     values = [float(x) for x in out] if out else [0.0, 0.0, 0.0]
     end = int(seconds * 24 + 0.5) / 24  # the shot's last frame
     ran = values[0] >= end - 0.01
@@ -98,15 +102,20 @@ def main():
     ap.add_argument('--nudges', default='', help='comma-separated speed nudges, m/s: an ensemble per scenario')
     a = ap.parse_args()
     text = tune.read_yaml(a.yaml)
+    stand_text = None
     for kv in a.set:
         key, value = kv.split('=')
-        text = tune.set_value(text, key, float(value))
+        if key.startswith('stand.'):
+            if stand_text is None: stand_text = tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/stand.yaml'))
+            stand_text = tune.set_stand_value(stand_text, key[len('stand.'):], float(value))
+        else:
+            text = tune.set_value(text, key, float(value))
     chosen = [s for s in SCENARIOS if not a.only or s[0] in a.only.split(',')]
     if a.nudges:
         nudged = [(scenario[0], nudge(scenario, d)) for scenario in chosen for d in (float(x) for x in a.nudges.split(','))]
         by_scenario = {name: [] for name, *_ in chosen}
         with ThreadPoolExecutor(a.jobs) as pool:
-            results = pool.map(lambda s: run_one(a.exe, text, s[1]), nudged)
+            results = pool.map(lambda s: run_one(a.exe, text, s[1], stand_text), nudged)
             for (name, _), (label, time, end, holds, measure) in zip(nudged, results):
                 by_scenario[name].append((holds, time))
                 print('%-18s %6.2f of %5.2f s  %-6s %s' % (label, time, end, 'holds' if holds else 'FALLS' if time < end - 0.01 else 'misses', measure), flush=True)
@@ -116,7 +125,7 @@ def main():
         return
     held = 0
     with ThreadPoolExecutor(a.jobs) as pool:
-        for name, time, end, holds, measure in pool.map(lambda s: run_one(a.exe, text, s), chosen):
+        for name, time, end, holds, measure in pool.map(lambda s: run_one(a.exe, text, s, stand_text), chosen):
             held += holds
             print('%-14s %6.2f of %5.2f s  %-6s %s' % (name, time, end, 'holds' if holds else 'FALLS' if time < end - 0.01 else 'misses', measure), flush=True)
     print('%d of %d hold' % (held, len(chosen)))
