@@ -101,15 +101,7 @@ def main():
     ap.add_argument('--exe', default=os.path.join(tune.ROOT, 'build-run/bin/athletics'))
     ap.add_argument('--nudges', default='', help='comma-separated speed nudges, m/s: an ensemble per scenario')
     a = ap.parse_args()
-    text = tune.read_yaml(a.yaml)
-    stand_text = None
-    for kv in a.set:
-        key, value = kv.split('=')
-        if key.startswith('stand.'):
-            if stand_text is None: stand_text = tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/stand.yaml'))
-            stand_text = tune.set_stand_value(stand_text, key[len('stand.'):], float(value))
-        else:
-            text = tune.set_value(text, key, float(value))
+    text, stand_text = tune.apply_overrides(tune.read_yaml(a.yaml), a.set)
     chosen = [s for s in SCENARIOS if not a.only or s[0] in a.only.split(',')]
     if a.nudges:
         nudged = [(scenario[0], nudge(scenario, d)) for scenario in chosen for d in (float(x) for x in a.nudges.split(','))]

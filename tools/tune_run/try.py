@@ -10,15 +10,7 @@ import tune
 
 args = [a for a in sys.argv[1:] if not a.startswith('--')]
 speed, seconds = float(args[0]), float(args[1])
-text = tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))
-stand_text = None
-for kv in args[2:]:
-    k, v = kv.split('=')
-    if k.startswith('stand.'):  # a constant of assets/behaviours/stand.yaml
-        if stand_text is None: stand_text = tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/stand.yaml'))
-        stand_text = tune.set_stand_value(stand_text, k[len('stand.'):], float(v))
-    else:
-        text = tune.set_value(text, k, float(v))
+text, stand_text = tune.apply_overrides(tune.read_yaml(os.path.join(tune.ROOT, 'assets/behaviours/run.yaml')), args[2:])
 tmp = tempfile.mkdtemp(prefix='try_run_')
 exe = os.path.join(tune.ROOT, 'build-run/bin/athletics')
 result = tune.trial(exe, tmp, text, speed, seconds, stand_text)

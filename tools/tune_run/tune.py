@@ -103,6 +103,19 @@ def set_stand_value(text, key, value):
     if n != 1: raise KeyError('stand.' + key)
     return new
 
+def apply_overrides(text, pairs):
+    """run.yaml's text with KEY=VALUE pairs set (vSPEED:KEY for a by_speed entry's), and
+    stand.yaml's text with the stand.KEY=VALUE pairs set (None if there are none)."""
+    stand_text = None
+    for kv in pairs:
+        key, value = kv.split('=')
+        if key.startswith('stand.'):
+            if stand_text is None: stand_text = read_yaml(os.path.join(ROOT, 'assets/behaviours/stand.yaml'))
+            stand_text = set_stand_value(stand_text, key[len('stand.'):], float(value))
+        else:
+            text = set_value(text, key, float(value))
+    return text, stand_text
+
 def make_root(tmp, text, stand_text=None):
     """A project root for one trial: run.yaml is `text`, stand.yaml `stand_text` if given; every
     other asset is a link to the source tree's."""
