@@ -13,10 +13,10 @@ within 3 % of 3 m/s).
 usage: change.py TOP NUDGES [key=value ...]
   TOP     m/s, the speed of the middle key (4 for the test)
   NUDGES  comma-separated d, m/s, e.g. -0.02,-0.01,0,0.01
-  key=value  run.yaml constants (vSPEED:KEY for a by_speed entry's, as in tune.py)
+  key=value  run.yaml constants (vSPEED:KEY for a by_speed entry's, as in tune.py), or stand.yaml's as stand.KEY
 env: RUNYAML (assets/behaviours/run.yaml), EXE (build-run/bin/athletics), CHANGE_SECONDS (22), JOBS (2)
 """
-import csv, io, os, subprocess, sys, tempfile
+import csv, io, json, os, subprocess, sys, tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -24,13 +24,15 @@ sys.path.insert(0, HERE)
 import tune
 
 
-def one(exe, text, top, seconds, d):
+def one(exe, text, stand_text, top, seconds, d):
     """One trial at nudge d: (d, seconds without a fall, fastest 1 s mean in 4-10 s, last 3 s mean)."""
-    code = ('import sys, tempfile; sys.path.insert(0, %r); import tune\n'
-            'tmp = tempfile.mkdtemp(prefix="change_"); r = tune.trial(%r, tmp, sys.stdin.read(), %r, %r)\n'
+    code = ('import json, sys, tempfile; sys.path.insert(0, %r); import tune\n'
+            'run_text, stand_text = json.load(sys.stdin)\n'
+            'tmp = tempfile.mkdtemp(prefix="change_"); r = tune.trial(%r, tmp, run_text, %r, %r, stand_text)\n'
             'print(tmp, *r)') % (HERE, exe, 3.0 + d, seconds)
     env = dict(os.environ, TUNE_KEYS='[[4, %g, 2], [10, %g, 2]]' % (top + d, 3.0 + d), TUNE_NICE='0')
-    out = subprocess.run([sys.executable, '-c', code], input=text, capture_output=True, text=True, env=env).stdout.split()
+    out = subprocess.run([sys.executable, '-c', code], input=json.dumps([text, stand_text]), capture_output=True, text=True,
+                         env=env).stdout.split()
     tmp, ran = out[0], float(out[1])
     cache = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
     if not os.path.exists(cache): return d, 0.0, 0.0, 0.0
@@ -49,14 +51,12 @@ def one(exe, text, top, seconds, d):
 def main():
     if len(sys.argv) < 3: sys.exit(__doc__)
     top, nudges = float(sys.argv[1]), [float(x) for x in sys.argv[2].split(',')]
-    text = tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml')))
-    for kv in sys.argv[3:]:
-        key, value = kv.split('=')
-        text = tune.set_value(text, key, float(value))
+    text, stand_text = tune.apply_overrides(tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))),
+                                            sys.argv[3:])
     exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
     seconds = float(os.environ.get('CHANGE_SECONDS', '22'))
     with ThreadPoolExecutor(int(os.environ.get('JOBS', '2'))) as pool:
-        results = list(pool.map(lambda d: one(exe, text, top, seconds, d), nudges))
+        results = list(pool.map(lambda d: one(exe, text, stand_text, top, seconds, d), nudges))
     held = sum(1 for r in results if r[1] >= seconds - 0.05)
     reached = sum(1 for d, _, fastest, _ in results if fastest >= 0.97 * (top + d))
     print(' '.join(sys.argv[3:]) or 'run.yaml', '| holds %d/%d, reach %d/%d |' % (held, len(results), reached, len(results)),

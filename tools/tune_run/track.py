@@ -15,7 +15,8 @@ usage: track.py [--speeds 3.96,3.98,4.00,4.02,4.04] [--jobs 2] [--seconds 50]
                 [--stop-at X] [--slow SPEED@TIME] [key=value ...]
   --stop-at X     the path ends at x = X m on the back straight (y 73.6) with stop_at_end: true
   --slow V@T      a speed key to V m/s at T s (2 s ramp), e.g. 3@40
-  key=value       run.yaml constants (vSPEED:KEY for a by_speed entry's, as in tune.py)
+  key=value       run.yaml constants (vSPEED:KEY for a by_speed entry's, as in tune.py), or
+                  stand.yaml's as stand.KEY
 env: RUNYAML (assets/behaviours/run.yaml), EXE (build-run/bin/athletics)
 """
 import argparse, csv, io, math, os, subprocess, sys, tempfile
@@ -50,9 +51,9 @@ def shot_text(speed, seconds, stop_at, slow):
     return text
 
 
-def trial(exe, run_yaml, speed, a):
+def trial(exe, run_yaml, stand_yaml, speed, a):
     tmp = tempfile.mkdtemp(prefix='track_')
-    root = tune.make_root(tmp, run_yaml)
+    root = tune.make_root(tmp, run_yaml, stand_yaml)
     open(os.path.join(tmp, 'shot.yaml'), 'w').write(shot_text(speed, a.seconds, a.stop_at, a.slow))
     sim = subprocess.run([exe, 'sim', os.path.join(tmp, 'shot.yaml'), '-o', os.path.join(tmp, 'c.h5'), '--force', '--quiet',
                           '--root', root, '--failed', os.path.join(tmp, 'f.h5')], capture_output=True, text=True)
@@ -88,15 +89,13 @@ def main():
     ap.add_argument('overrides', nargs='*')
     a = ap.parse_args()
     a.slow = tuple(float(x) for x in a.slow.split('@')) if a.slow else None
-    text = tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml')))
-    for kv in a.overrides:
-        key, value = kv.split('=')
-        text = tune.set_value(text, key, float(value))
+    text, stand_text = tune.apply_overrides(tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))),
+                                            a.overrides)
     exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
     print('track_run%s%s %s' % (' stop at x %g' % a.stop_at if a.stop_at is not None else '',
                                 ' slowing to %g m/s at %g s' % a.slow if a.slow else '', ' '.join(a.overrides) or 'run.yaml'), flush=True)
     with ThreadPoolExecutor(a.jobs) as pool:
-        for line in pool.map(lambda v: trial(exe, text, v, a), [float(v) for v in a.speeds.split(',')]):
+        for line in pool.map(lambda v: trial(exe, text, stand_text, v, a), [float(v) for v in a.speeds.split(',')]):
             print(line, flush=True)
 
 
