@@ -11,6 +11,12 @@ run:
   # Foot placement at touchdown (equations 2-3)
   speed_integral_gain: 0.1         # 1/s: hip-to-heel offset per m of accumulated speed error (integral; not in the paper)
   speed_integral_limit: 0.15     # m: the integral's share of the placement is clamped to +- this (anti-windup)
+  # A running start (start.speed > 0) begins with the integral's share of the placement at
+  # this (m). The 4.0 set's is its steady share, measured as the mean over 10-20 s of a 20 s run
+  # started from 0 (-0.1625 m, at that set's limit): from 0 a 4 m/s start fell to 3.1 m/s. The
+  # base set's steady share (-0.115 m at 3 m/s) makes a 3 m/s start fall at 1.3 s, so it starts
+  # from 0 as before. docs/running.md, round 17.
+  speed_integral_start: 0
   # A change of speed (a ramp of the shot's speed keys) is paced: until the runner is within
   # 0.05 m/s of the new speed, the speed asked for stays within speed_lead_max above and
   # speed_trail_max below the measured one (filtered over 0.3 s), and the stance pitch target
@@ -169,6 +175,7 @@ by_speed:
   - speed: 4.0
     speed_integral_gain: 0.170924
     speed_integral_limit: 0.163929
+    speed_integral_start: -0.164 # round 17: its steady share, at this set's limit
     speed_gain: 0.0435741
     placement_actual_attitude: 0.414921
     leg_length_touchdown: 0.852994

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -170,6 +171,27 @@ TEST(RunStateMachine, StancePhasesLiftoffAndTouchdownInFigure3Order) {
   int toe = 0;
   for (const StateEvent& event : events) toe += event.to == "toe";
   EXPECT_GE(toe, 2);
+}
+
+// A running start is an estimated initial condition, the controller's speed integral included:
+// it begins at its steady share for the start speed (run.yaml speed_integral_start, round 17),
+// so the first steps do not brake. At 4 m/s the slowest 0.25 s mean forward speed of the first
+// 2 s is 3.58 m/s; from an integral of 0 it was 3.09 m/s (docs/running.md, round 17).
+TEST(RunStart, KeepsItsSpeedThroughTheFirstSteps) {
+  const Shot shot = run_testing::straightRunShot("run_start_speed", 4.0, 2.0, false);
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  const SimRecording recording = runSimulation(shot, config);  // a fall throws
+  const std::vector<double>& velocity = recording.actors.at(0).comVelocity;
+  const std::size_t window = 60;  // 0.25 s at 240 Hz
+  ASSERT_GT(recording.time.size(), 4 * window);
+  double slowest = 1e9;
+  for (std::size_t i = 0; i + window <= recording.time.size(); ++i) {
+    double sum = 0;
+    for (std::size_t j = i; j < i + window; ++j) sum += velocity[3 * j];
+    slowest = std::min(slowest, sum / window);
+  }
+  EXPECT_GT(slowest, 3.4);
 }
 
 // The standing start (start.speed 0): the stand behaviour leans the body forward ('start'),

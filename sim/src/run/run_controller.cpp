@@ -38,6 +38,7 @@ const std::vector<RunField>& runFields() {
     {"speed_gain", &RunParameters::speedGain, false},
     {"speed_integral_gain", &RunParameters::speedIntegralGain, false},
     {"speed_integral_limit", &RunParameters::speedIntegralLimit, false},
+    {"speed_integral_start", &RunParameters::speedIntegralStart, false},
     {"speed_lead_max", &RunParameters::speedLeadMax, false},
     {"speed_trail_max", &RunParameters::speedTrailMax, false},
     {"acceleration_lean_gain", &RunParameters::accelerationLeanGain, false},
@@ -365,6 +366,13 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
   target_[legs_[1].ankle] = p_.idleAnkle;
   kneeRest_ = kneeMid;
   thrustScale_ = p_.startThrustScale;
+  // A running start is an estimated initial condition (the paper's simulations start from
+  // one), and so is the controller's own state: the speed integral starts where steady
+  // running at the start speed holds it. From 0, the first steps place the feet as if no
+  // integral were needed, and brake (docs/running.md, round 17: a start at 4 m/s fell to
+  // 3.0 m/s in its first second and was back above 3.7 m/s only after 3.6 s).
+  if (actor.actor->startSpeed > 0 && p_.speedIntegralGain > 0)
+    speedErrorIntegral_ = std::clamp(p_.speedIntegralStart, -p_.speedIntegralLimit, p_.speedIntegralLimit) / p_.speedIntegralGain;
   touchdownTime_ = -0.5 * stanceEstimate_;
   stanceWeight_[0] = {0, 0, 1, 1};
   stanceWeight_[1] = {0, 0, 0, 0};
