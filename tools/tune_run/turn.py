@@ -4,7 +4,7 @@ prints the time without a fall and the worst distance off the path after 1 s (tu
 path_distance, the acceptance test's measure); --steps also a per-stance table of the turn
 (stance leg, times, COM velocity heading, pelvis yaw and roll, the stance foot's offset from
 the COM across the velocity, the distance off the path).
-usage: turn.py SPEED SECONDS [key=value ...] [--steps]
+usage: turn.py SPEED SECONDS [key=value ...] [stand.key=value ...] [--steps]
 The trial's files (shot, run.yaml, cache c.h5 or the failed run f.h5) stay in the printed directory.
 env: TUNE_PATH ([[0,0],[20,0],[20,30]]), TUNE_CORNER (6), RUNYAML, EXE; BASE_DELTA (0): start speed offset
 `athletics sim` runs `check`, which rejects the issue's turn (4^2/6 = 2.67 m/s^2 > kRunMaxLateralAcceleration,
@@ -22,13 +22,11 @@ from cache_events import touchdowns_and_liftoffs
 args = [a for a in sys.argv[1:] if not a.startswith('--')]
 speed, seconds = float(args[0]), float(args[1])
 text = tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml')))
-for kv in args[2:]:
-    k, v = kv.split('=')
-    text = tune.set_value(text, k, float(v))
+text, stand_text = tune.apply_overrides(text, args[2:])  # KEY=VALUE, vSPEED:KEY=VALUE, stand.KEY=VALUE
 tmp = tempfile.mkdtemp(prefix='turn_')
 exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
 tune.last_sideways_max = 0.0
-result = tune.trial(exe, tmp, text, speed + float(os.environ.get('BASE_DELTA', '0')), seconds)
+result = tune.trial(exe, tmp, text, speed + float(os.environ.get('BASE_DELTA', '0')), seconds, stand_text)
 print(f'{" ".join(args[2:]) or "run.yaml"}: time {result[0]:.2f} s, worst off the path {tune.last_sideways_max:.2f} m, mean {tune.last_sideways:.2f} m', flush=True)
 print(f'files: {tmp}', flush=True)
 if '--steps' in sys.argv:
