@@ -174,7 +174,7 @@ TEST(RunStateMachine, StancePhasesLiftoffAndTouchdownInFigure3Order) {
 }
 
 // A running start is an estimated initial condition, the controller's speed integral included:
-// it begins at its steady share for the start speed (run.yaml speed_integral_start, round 17),
+// at 4 m/s it begins at its steady share (the 4.0 set's speed_integral_start, round 17),
 // so the first steps do not brake. At 4 m/s the slowest 0.25 s mean forward speed of the first
 // 2 s is 3.58 m/s; from an integral of 0 it was 3.09 m/s (docs/running.md, round 17).
 TEST(RunStart, KeepsItsSpeedThroughTheFirstSteps) {

@@ -367,10 +367,11 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
   kneeRest_ = kneeMid;
   thrustScale_ = p_.startThrustScale;
   // A running start is an estimated initial condition (the paper's simulations start from
-  // one), and so is the controller's own state: the speed integral starts where steady
-  // running at the start speed holds it. From 0, the first steps place the feet as if no
-  // integral were needed, and brake (docs/running.md, round 17: a start at 4 m/s fell to
-  // 3.0 m/s in its first second and was back above 3.7 m/s only after 3.6 s).
+  // one), and so is the controller's own state: the speed integral starts at
+  // speed_integral_start. The 4.0 set's is the share that steady running at 4 m/s holds it at:
+  // from 0, the first steps placed the feet as if no integral were needed and braked (a start
+  // at 4 m/s fell to 3.0 m/s in its first second and was back above 3.7 m/s only after 3.6 s).
+  // The base set's is 0: a 3 m/s start from its steady share falls (docs/running.md, round 17).
   if (actor.actor->startSpeed > 0 && p_.speedIntegralGain > 0)
     speedErrorIntegral_ = std::clamp(p_.speedIntegralStart, -p_.speedIntegralLimit, p_.speedIntegralLimit) / p_.speedIntegralGain;
   touchdownTime_ = -0.5 * stanceEstimate_;

@@ -26,7 +26,7 @@ struct RunParameters {
   double speedGain = 0.06;           // k, s: hip-to-heel offset per m/s of speed error
   double speedIntegralLimit = 0.15;  // m, the integral's share of the placement is clamped to ± this (anti-windup)
   double speedIntegralGain = 0;      // 1/s: hip-to-heel offset per m of accumulated speed error (∫(ẋ − ẋd) dt), not in the paper
-  double speedIntegralStart = 0;     // m: the integral's share of the placement a running start begins with (its steady share at that speed)
+  double speedIntegralStart = 0;     // m: the integral's share of the placement a running start begins with (4.0 set: its steady share)
   double speedLeadMax = 10;          // m/s: while a change of speed is paced, the speed asked for is at most this above the measured one (10: off)
   double speedTrailMax = 10;         // m/s: ... and at most this below it (10: off)
   double accelerationLeanGain = 0;   // × atan(a/g), a the rate of the paced speed asked for: the stance pitch target leans into it
