@@ -57,6 +57,7 @@ std::string runSummary(const Actor& actor) {
   } else {
     line += "; no path, heading from start.heading and heading keys";
   }
+  if (actor.beyondLimits) line += "; beyond_limits: corners and changes of speed are not held to what the runner holds";
   const ChoreographyKey* stop = nullptr;
   for (const ChoreographyKey& key : actor.choreography) {
     if (key.numbers.count("stop")) stop = &key;

@@ -665,7 +665,7 @@ struct Loader {
     std::string context;
     if (const auto behaviour = item.peek("behaviour"); behaviour && behaviour->node().IsScalar()) {
       const std::string word = behaviour->node().Scalar();
-      if (word == "run") keys.push_back("path");
+      if (word == "run") keys.insert(keys.end(), {"path", "beyond_limits"});
       const auto names = behaviourNames();
       if (std::find(names.begin(), names.end(), word) != names.end()) context = " for a " + word + " actor";
     }
@@ -698,6 +698,7 @@ struct Loader {
       if (auto v = s.get("speed")) actor.startSpeed = runs ? readRunStartSpeed(*v) : v->number(Range::between(0, 5, "m/s"));
     }
     if (auto v = m.get("allow_fall")) actor.allowFall = v->boolean();
+    if (auto v = m.get("beyond_limits")) actor.beyondLimits = v->boolean();
     std::vector<Value> pathPoints;  // where each waypoint was written, to blame it
     if (auto v = m.get("path")) actor.path = readRunPath(*v, pathPoints);
     if (auto choreography = m.get("choreography")) {
@@ -720,10 +721,15 @@ struct Loader {
     return speed;
   }
 
+  // How the capability errors below end: the escape for a shot that measures the runner there.
+  static constexpr const char* kBeyondLimitsHint =
+      "; beyond_limits: true on the actor loads it anyway, to measure the runner there (expect falls)";
+
   // The run's changes of speed against what the runner follows (kRunMaxSpeedChange and
   // kRunMaxChangingSpeed, shot.hpp): each speed key against the speed before it (start.speed;
   // from a stand the first key is the standing start's target, only capped).
   static void checkRunSpeedChanges(const Actor& actor, const std::vector<Value>& keys) {
+    if (actor.beyondLimits) return;  // asked for: the shot measures the runner beyond its limits
     double before = actor.startSpeed > 0 ? actor.startSpeed : -1;  // < 0: still standing
     for (std::size_t i = 0; i < actor.choreography.size(); ++i) {
       const auto found = actor.choreography[i].numbers.find("speed");
@@ -735,7 +741,7 @@ struct Loader {
                                 : "a change of speed from " + formatNumber(before) + " to " + formatNumber(speed) + " m/s") +
                      " is more than the runner follows; supported: changes of speed within " + formatNumber(kRunMinSpeed) +
                      "–" + formatNumber(kRunMaxChangingSpeed) + " m/s (faster, up to " + formatNumber(kRunMaxSpeed) +
-                     " m/s, only as a steady run: start.speed and every speed key the same)");
+                     " m/s, only as a steady run: start.speed and every speed key the same)" + kBeyondLimitsHint);
       }
       if (!fromStand && std::abs(speed - before) > kRunMaxSpeedChange + 1e-9) {
         keys[i].fail("a change of speed from " + formatNumber(before) + " to " + formatNumber(speed) +
@@ -743,7 +749,7 @@ struct Loader {
                      formatNumber(kRunMaxSpeedChange) + " m/s per key (here " +
                      formatNumber(std::max(kRunMinSpeed, before - kRunMaxSpeedChange)) + "–" +
                      formatNumber(std::min(kRunMaxChangingSpeed, before + kRunMaxSpeedChange)) +
-                     " m/s; a larger change as several keys, each reached before the next)");
+                     " m/s; a larger change as several keys, each reached before the next)" + kBeyondLimitsHint);
       }
       before = speed;
     }
@@ -794,7 +800,7 @@ struct Loader {
       if (piece.curvature == 0) continue;
       const double radius = 1 / std::abs(piece.curvature);
       const double lateral = speed * speed / radius;
-      if (lateral <= kRunMaxLateralAcceleration) continue;
+      if (lateral <= kRunMaxLateralAcceleration || actor.beyondLimits) continue;
       const double minRadius = std::ceil(100 * speed * speed / kRunMaxLateralAcceleration) / 100;
       const double maxSpeed = std::floor(100 * std::sqrt(kRunMaxLateralAcceleration * radius)) / 100;
       const double slowestRadius = std::ceil(100 * kRunMinSpeed * kRunMinSpeed / kRunMaxLateralAcceleration) / 100;
@@ -807,7 +813,8 @@ struct Loader {
           "corner radius " + formatNumber(radius) + " m is too tight at " + formatNumber(speed) + " m/s (" +
           speedSource + ", the fastest this run asks for): v²/R = " + formatNumber(lateral) +
           " m/s² is more sideways acceleration than the runner holds (" + formatNumber(kRunMaxLateralAcceleration) +
-          " m/s²); supported at " + formatNumber(speed) + " m/s: radius ≥ " + formatNumber(minRadius) + " m" + slower);
+          " m/s²); supported at " + formatNumber(speed) + " m/s: radius ≥ " + formatNumber(minRadius) + " m" + slower +
+          kBeyondLimitsHint);
     }
     const PathWaypoint& first = path.waypoints.front();
     if (startPosition) {

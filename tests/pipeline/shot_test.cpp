@@ -708,6 +708,32 @@ TEST_F(ShotTest, PathCornerTooTightForTheSpeed) {
   EXPECT_NO_THROW(load(replaced(faster, "corner_radius: 16", "corner_radius: 20.25")));
 }
 
+// beyond_limits: true loads what the runner does not hold (the turn, radius 6 m at 4 m/s;
+// a change from 3 to 5 m/s), so that a shot can measure the controller there. The geometry and
+// the speed keys' range are still checked; the flag does not change the simulation's inputs.
+TEST_F(ShotTest, BeyondLimitsLoadsCornersAndChangesTheRunnerDoesNotHold) {
+  const std::string turn = replaced(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"), "    start: {speed: 4}\n",
+                                    "    start: {speed: 4}\n    beyond_limits: true\n");
+  const Shot shot = load(turn);
+  EXPECT_TRUE(shot.actors.at(0).beyondLimits);
+  EXPECT_DOUBLE_EQ(shot.actors.at(0).path->waypoints.at(1).cornerRadius, 6);
+  expectError(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"), 11, 24, "actors[0].path.points[1]",
+              "needs radius ≥ 6.25 m); beyond_limits: true on the actor loads it anyway, to measure the runner there (expect falls)");
+  EXPECT_NO_THROW(load(replaced(turn, "{time: 8, stop: true}", "{time: 8, speed: 5, ramp: 2}")));  // 4 -> 5 m/s
+  EXPECT_FALSE(load(kRunPath).actors.at(0).beyondLimits);
+  // Still checked: an arc that does not fit between its neighbours, and a speed out of the run range.
+  expectError(replaced(turn, "corner_radius: 6", "corner_radius: 25"), 12, 24, "actors[0].path.points[1]", "needs 25 m");
+  expectError(replaced(turn, "{time: 8, stop: true}", "{time: 8, speed: 8}"), 15, 26, "actors[0].choreography[1].speed",
+              "out of range");
+  // What the simulation reads is the same with and without it (the stage's cache does not change).
+  EXPECT_EQ(simInputsCanonical(load(replaced(kRunPath, "    start: {speed: 4}\n", "    start: {speed: 4}\n    beyond_limits: true\n"))),
+            simInputsCanonical(load(kRunPath)));
+  // Only a runner has limits.
+  const std::string stand = "shot: test\nframes: [1, 24]\nfps: 24\nactors:\n  - name: ann\n    model: man\n"
+                            "    behaviour: stand\n    beyond_limits: true\n";
+  expectError(stand, 8, 5, "actors[0].beyond_limits", "unknown key 'beyond_limits' for a stand actor");
+}
+
 TEST_F(ShotTest, PathCornerCheckedAtTheDefaultSpeedUnlessAKeySetsOneAtZero) {
   std::string fromStand = replaced(replaced(kRunPath, "    start: {speed: 4}\n", ""), "corner_radius: 16",
                                    "corner_radius: 6.25");
@@ -811,6 +837,15 @@ TEST_F(ShotTest, CheckCommandSummarisesARunner) {
   const CommandResult wideResult = runAthletics("check '" + wide + "' --root '" + root_.string() + "'");
   EXPECT_EQ(wideResult.exitCode, 0) << wideResult.errors;
   EXPECT_NE(wideResult.output.find("tightest radius 36 m (holds up to 5 m/s)"), std::string::npos) << wideResult.output;
+  // Beyond the limits: the summary says so.
+  const std::string tight = write("tight.yaml", replaced(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"),
+                                                         "    start: {speed: 4}\n", "    start: {speed: 4}\n    beyond_limits: true\n"));
+  const CommandResult tightResult = runAthletics("check '" + tight + "' --root '" + root_.string() + "'");
+  EXPECT_EQ(tightResult.exitCode, 0) << tightResult.errors;
+  EXPECT_NE(tightResult.output.find("tightest radius 6 m (holds up to 2.44 m/s); beyond_limits: corners and changes of speed "
+                                    "are not held to what the runner holds;"),
+            std::string::npos)
+      << tightResult.output;
 }
 
 }  // namespace

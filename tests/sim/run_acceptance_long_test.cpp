@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "athletics/errors.hpp"
@@ -37,16 +38,13 @@ SimRecording runOrReport(const Shot& shot, bool& fell) {
 TEST(RunAcceptance, NinetyDegreeTurnOfRadiusSixAtFourMetresPerSecond) {
   // athletics check rejects this turn: 4²/6 = 2.67 m/s² is beyond kRunMaxLateralAcceleration
   // (1 m/s²), which is the run controller's measured capability (docs/running.md, round 6), not
-  // the issue's goal. This test measures the controller beyond that limit, as the issue asks: the
-  // shot is loaded with a radius check allows (16 m: 4²/16 = 1 m/s²) and the loaded path's one
-  // corner then set to 6 m; the simulation builds its GroundPath from the waypoints.
-  Shot shot = run_testing::runShot("turn_6m", 10.0,
-                                   "    start: {speed: 4.0}\n"
-                                   "    path: {points: [[0, 0], [20, 0], [20, 30]], corner_radius: 16, stop_at_end: false}\n"
-                                   "    choreography:\n      - {time: 0, speed: 4.0, ramp: 0}\n");
-  RunPath& turn = *shot.actors.at(0).path;
-  turn.cornerRadius = 6;
-  turn.waypoints.at(1).cornerRadius = 6;  // the arc fits: it needs 6 m of each segment
+  // the issue's goal. This test measures the controller beyond that limit, as the issue asks:
+  // the actor says beyond_limits: true (the arc fits: it needs 6 m of each segment).
+  const Shot shot = run_testing::runShot("turn_6m", 10.0,
+                                         "    start: {speed: 4.0}\n"
+                                         "    beyond_limits: true\n"
+                                         "    path: {points: [[0, 0], [20, 0], [20, 30]], corner_radius: 6, stop_at_end: false}\n"
+                                         "    choreography:\n      - {time: 0, speed: 4.0, ramp: 0}\n");
   bool fell = false;
   const SimRecording run = runOrReport(shot, fell);
   const GroundPath path(shot.actors[0].path->waypoints);
@@ -76,17 +74,18 @@ double fastestSecond(const SimRecording& run, double from, double to) {
 
 // 3 m/s, up to `top` over 2 s from 4 s, back to 3 over 2 s from 10 s. athletics check rejects
 // changes to or from above kRunMaxChangingSpeed (4.5 m/s), the run controller's measured
-// capability (shot.hpp), not the issue's goal: a faster `top` is set on the parsed shot, to go on
-// measuring the controller beyond the limit, as the turn above does.
+// capability (shot.hpp), not the issue's goal: a faster `top` is asked for with beyond_limits,
+// to go on measuring the controller beyond the limit, as the turn above does.
 Shot speedChangeShot(const std::string& name, double seconds, double top) {
-  Shot shot = run_testing::runShot(name, seconds,
-                                   "    start: {speed: 3.0}\n"
-                                   "    choreography:\n"
-                                   "      - {time: 0, speed: 3.0, ramp: 0}\n"
-                                   "      - {time: 4, speed: 4.0, ramp: 2}\n"
-                                   "      - {time: 10, speed: 3.0, ramp: 2}\n");
-  shot.actors.at(0).choreography.at(1).numbers.at("speed") = top;
-  return shot;
+  char keys[256];
+  std::snprintf(keys, sizeof keys,
+                "    start: {speed: 3.0}\n%s"
+                "    choreography:\n"
+                "      - {time: 0, speed: 3.0, ramp: 0}\n"
+                "      - {time: 4, speed: %g, ramp: 2}\n"
+                "      - {time: 10, speed: 3.0, ramp: 2}\n",
+                top > kRunMaxChangingSpeed ? "    beyond_limits: true\n" : "", top);
+  return run_testing::runShot(name, seconds, keys);
 }
 
 // Speed 3 → 5 → 3 m/s, ramped, within one shot: no fall, and the change is made: a 1 s mean

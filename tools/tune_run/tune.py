@@ -204,6 +204,8 @@ def trial(exe, tmp, text, speed, seconds, stand_text=None):
         text_shot = text_shot.replace('ramp: 0}', 'ramp: %s}' % os.environ['TUNE_RAMP'], 1)
     if os.environ.get('TUNE_STANDING'):  # the standing start: at rest, the desired speed ramps up from the first step
         text_shot = text_shot.replace('start: {position: [0, 0], heading: 0, speed: %s}' % speed, 'start: {position: [0, 0], heading: 0, speed: 0}')
+    if os.environ.get('TUNE_BEYOND_LIMITS'):  # beyond_limits: true, corners and changes check would reject (shots/README.md)
+        text_shot = text_shot.replace('    allow_fall: false\n', '    allow_fall: false\n    beyond_limits: true\n', 1)
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
     text_shot = text_shot.replace('GROUND_DISSIPATION', os.environ.get('TUNE_GROUND_DISSIPATION', '1.0'))
     open(shot, 'w').write(text_shot)

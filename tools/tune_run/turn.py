@@ -7,15 +7,15 @@ the COM across the velocity, the distance off the path).
 usage: turn.py SPEED SECONDS [key=value ...] [stand.key=value ...] [--steps]
 The trial's files (shot, run.yaml, cache c.h5 or the failed run f.h5) stay in the printed directory.
 env: TUNE_PATH ([[0,0],[20,0],[20,30]]), TUNE_CORNER (6), RUNYAML, EXE; BASE_DELTA (0): start speed offset
-`athletics sim` runs `check`, which rejects the issue's turn (4^2/6 = 2.67 m/s^2 > kRunMaxLateralAcceleration,
-1 m/s^2; since round 6 tune.py/try.py trials with TUNE_CORNER=6 at 4 m/s report 0.00 s). Round 8 measured it
-with EXE set to a private copy of the tree built with that constant raised (pipeline/include/athletics/shot.hpp,
-10.0); the acceptance test instead sets the radius on the parsed shot. The measure agrees with the test's:
-5.25 s, 1.65 m with the committed constants (docs/running.md, "Round 8 (session 6): the turn")."""
+`athletics check` rejects the issue's turn (4^2/6 = 2.67 m/s^2 > kRunMaxLateralAcceleration, 1 m/s^2), so
+the trial's actor says beyond_limits: true (TUNE_BEYOND_LIMITS, tune.py; before round 17, rounds 8 and 15
+used a private build with that constant raised). The measure agrees with the acceptance test's, which
+uses the same key: 5.35 s, 0.46 m with round 17's constants (docs/running.md)."""
 import csv, io, json, math, os, subprocess, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 os.environ.setdefault('TUNE_PATH', '[[0, 0], [20, 0], [20, 30]]')
 os.environ.setdefault('TUNE_CORNER', '6')
+os.environ.setdefault('TUNE_BEYOND_LIMITS', '1')
 import tune
 from cache_events import touchdowns_and_liftoffs
 

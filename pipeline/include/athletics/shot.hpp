@@ -98,6 +98,8 @@ struct Actor {
   double startHeadingRad = 0;    // facing direction about world Z, 0 = +X (with a path: its first segment's)
   double startSpeed = 0;         // m/s along the heading at t = 0 (run: 0 = from a stand, else already running)
   bool allowFall = false;        // if false a fall stops the sim stage with an error
+  bool beyondLimits = false;     // run: corners and changes of speed beyond what the runner holds are
+                                 // loaded (to measure the controller there), not rejected
   std::vector<ChoreographyKey> choreography;  // sorted by time
   std::optional<RunPath> path;   // run only: the path that sets the heading
 };
