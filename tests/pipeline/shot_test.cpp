@@ -824,28 +824,28 @@ TEST_F(ShotTest, CanonicalWithAPathIgnoresRenderOnlyEdits) {
 
 TEST_F(ShotTest, CheckCommandSummarisesARunner) {
   if (!athleticsBuilt()) GTEST_SKIP() << "bin/athletics not built yet";
-  const std::string shot = write("shot.yaml", kRunPath);
-  const CommandResult result = runAthletics("check '" + shot + "' --root '" + root_.string() + "'");
-  EXPECT_EQ(result.exitCode, 0) << result.errors;
-  EXPECT_NE(result.output.find("\n  bob: run at 4 m/s; path 33.1 m, 1 corner, tightest radius 16 m (holds up to 4 m/s);"
-                               " stops at 8 s or at the end of the path, whichever comes first\n"),
+  // `athletics check` on the YAML: its output, once it has accepted the shot.
+  const auto check = [&](const std::string& file, const std::string& yaml) {
+    const CommandResult result = runAthletics("check '" + write(file, yaml) + "' --root '" + root_.string() + "'");
+    EXPECT_EQ(result.exitCode, 0) << result.errors;
+    return result.output;
+  };
+  const std::string output = check("shot.yaml", kRunPath);
+  EXPECT_NE(output.find("\n  bob: run at 4 m/s; path 33.1 m, 1 corner, tightest radius 16 m (holds up to 4 m/s);"
+                        " stops at 8 s or at the end of the path, whichever comes first\n"),
             std::string::npos)
-      << result.output;
+      << output;
   // A wide corner would hold faster than the runner runs: the summary says the top speed.
-  const std::string wide = write("wide.yaml", replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [40, 0], [40, 40]]"),
+  const std::string wide = check("wide.yaml", replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [40, 0], [40, 40]]"),
                                                        "corner_radius: 16", "corner_radius: 36"));
-  const CommandResult wideResult = runAthletics("check '" + wide + "' --root '" + root_.string() + "'");
-  EXPECT_EQ(wideResult.exitCode, 0) << wideResult.errors;
-  EXPECT_NE(wideResult.output.find("tightest radius 36 m (holds up to 5 m/s)"), std::string::npos) << wideResult.output;
+  EXPECT_NE(wide.find("tightest radius 36 m (holds up to 5 m/s)"), std::string::npos) << wide;
   // Beyond the limits: the summary says so.
-  const std::string tight = write("tight.yaml", replaced(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"),
+  const std::string tight = check("tight.yaml", replaced(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"),
                                                          "    start: {speed: 4}\n", "    start: {speed: 4}\n    beyond_limits: true\n"));
-  const CommandResult tightResult = runAthletics("check '" + tight + "' --root '" + root_.string() + "'");
-  EXPECT_EQ(tightResult.exitCode, 0) << tightResult.errors;
-  EXPECT_NE(tightResult.output.find("tightest radius 6 m (holds up to 2.44 m/s); beyond_limits: corners and changes of speed "
-                                    "are not held to what the runner holds;"),
+  EXPECT_NE(tight.find("tightest radius 6 m (holds up to 2.44 m/s); beyond_limits: corners and changes of speed "
+                       "are not held to what the runner holds;"),
             std::string::npos)
-      << tightResult.output;
+      << tight;
 }
 
 }  // namespace
