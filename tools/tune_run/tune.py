@@ -205,6 +205,7 @@ def trial(exe, tmp, text, speed, seconds, stand_text=None):
     if os.environ.get('TUNE_STANDING'):  # the standing start: at rest, the desired speed ramps up from the first step
         text_shot = text_shot.replace('start: {position: [0, 0], heading: 0, speed: %s}' % speed, 'start: {position: [0, 0], heading: 0, speed: 0}')
     if os.environ.get('TUNE_BEYOND_LIMITS'):  # beyond_limits: true, corners and changes check would reject (shots/README.md)
+        assert '    allow_fall: false\n' in text_shot, 'SHOT lost the actor line beyond_limits goes after'
         text_shot = text_shot.replace('    allow_fall: false\n', '    allow_fall: false\n    beyond_limits: true\n', 1)
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
     text_shot = text_shot.replace('GROUND_DISSIPATION', os.environ.get('TUNE_GROUND_DISSIPATION', '1.0'))
