@@ -38,6 +38,14 @@ run:
   ground_speed_match: -0.103765       # m, extra forward reach early in flight, removed before touchdown (< 0, the search's choice: the foot starts behind and swings forward into the touchdown point)
   foot_pitch_touchdown_deg: -8   # foot to ground at touchdown (< 0: toes up, heel lands first)
   stance_duration_initial: 0.141109  # s, t_s before a stance has been measured
+  # Equation 2's t_s is the previous stance's duration, but no longer than this (s). The gait
+  # limps (left and right stances alternate, docs/gait.md) and the previous stance fed that
+  # into the next placement: 20 s runs at 3.5 / 3.75 / 4.25 m/s were 7 / 6 / 10 % slow, the
+  # speed integral at its limit. With 0.14 (by hand, docs/running.md round 18) every speed
+  # 2.5-5 m/s in 0.25 steps is within 1 %. (The 5.0 set's t_s is held lower still, at twice
+  # its stance_duration_initial, by the estimate's clamp.)
+  placement_stance_max: 0.14
+  placement_stance_fade: 3        # s: a standing start's first stances are long (0.3 s); the bound comes in over this long after its ramp (0: at once, the standing starts fall at 3.4 s)
   # Stance
   toe_contact_fraction: 0.377438      # heel-and-toe -> toe at this fraction of the expected stance
   thrust_com_ahead: 0.0421092           # m: -> toe only once the stance ankle is at most this far ahead of the COM (10: off)
@@ -173,7 +181,7 @@ by_speed:
   - speed: 2.5                 # the base set, as tuned for 2.5-3 m/s
   - speed: 3.0                 # the base set
   - speed: 4.0
-    speed_integral_gain: 0.170924
+    speed_integral_gain: 0.1       # round 18 by hand (CMA-ES: 0.170924): with placement_stance_max the speed swung +-0.5 m/s with a ~4 s period on track_run's curve, 3 of 5 starts fell
     speed_integral_limit: 0.163929
     speed_integral_start: -0.164 # round 17: its steady share, at this set's limit
     speed_gain: 0.0435741

@@ -187,6 +187,13 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   integrator.setReturnEveryInternalStep(false);
   integrator.initialize(state);
 
+  // A failed step is first retried from the last accepted state with the integrator started
+  // afresh (order 1, a new Jacobian and step size), at most this many times per run: a still
+  // stand on its toes once made CPodes' error test fail down to its minimum step (1.3e-6 s),
+  // and the restarted integrator went on through it (docs/running.md, round 18). Nothing about
+  // the motion changes: the state is the one the integrator had accepted.
+  constexpr int kMaxIntegratorRestarts = 8;
+  int restarts = 0;
   try {
     system.system().realize(integrator.getState(), Stage::Acceleration);
     recorder.record(integrator.getState());
@@ -196,12 +203,19 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
         // stepTo also returns at the start of a continuous interval; a few returns short of
         // the tick are normal, a stall is a failure.
         for (int attempt = 0; attempt < 4 && integrator.getTime() < t - 1e-12 && !integrator.isSimulationOver(); ++attempt) {
-          // A failed step (CPodes: the error test failed down to its minimum step) is the
-          // run's failure, reported with the time and the controllers' states like a fall, so
-          // that what was simulated up to it is kept for inspection; not an internal error.
+          // A failed step (CPodes: the error test failed down to its minimum step) that the
+          // restarts above do not get past is the run's failure, reported with the time and
+          // the controllers' states like a fall, so that what was simulated up to it is kept
+          // for inspection; not an internal error.
           try {
             integrator.stepTo(t);
           } catch (const SimTK::Exception::Base& failure) {
+            if (restarts < kMaxIntegratorRestarts) {
+              ++restarts;
+              const State resume = integrator.getState();
+              integrator.initialize(resume);
+              continue;
+            }
             std::string reason = failure.getMessageText();
             std::replace(reason.begin(), reason.end(), '\n', ' ');
             while (!reason.empty() && reason.back() == ' ') reason.pop_back();
@@ -230,9 +244,9 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   recorder.finish();
   // A diagnostic for tuning speed (sim/README.md): the integrator's work for this run.
   if (std::getenv("ATHLETICS_SIM_STATS"))
-    std::fprintf(stderr, "integrator: %d steps taken, %d attempted, %d error-test failures, %d force evaluations\n",
+    std::fprintf(stderr, "integrator: %d steps taken, %d attempted, %d error-test failures, %d force evaluations, %d restarts\n",
                  integrator.getNumStepsTaken(), integrator.getNumStepsAttempted(), integrator.getNumErrorTestFailures(),
-                 integrator.getNumRealizations());
+                 integrator.getNumRealizations(), restarts);
   return recording;
 }
 

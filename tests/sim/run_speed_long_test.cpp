@@ -2,7 +2,10 @@
 // fall; mean forward speed over the last 10 s within 3 % of the request. Long: ctest -L long.
 // These are kept honest: they fail until the runner can do it (docs/running.md says where it
 // stands). Round 4 (docs/running.md): 2.5, 3 and 4 m/s pass (2.495, 3.002, 3.998 m/s);
-// 5 m/s falls at 7.58 s.
+// 5 m/s falls at 7.58 s. The issue asks for any speed in 2.5-5 m/s: BetweenTheTunedSets runs
+// speeds between the by_speed sets of run.yaml (3.0, 4.0, 5.0), where the constants are
+// interpolated. Before round 18's placement_stance_max, 3.5 / 3.75 / 4.25 m/s ran 3.254 /
+// 3.512 / 3.840 m/s, with the speed integral at its limit.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -41,13 +44,17 @@ TEST_P(RunSpeed, TwentySecondsWithoutAFallWithinThreePercent) {
   }
   ASSERT_GT(n, 0);
   const double mean = sum / n;
-  std::printf("[ run      ] %.1f m/s requested: mean %.3f m/s over the last 10 s\n", speed, mean);
+  std::printf("[ run      ] %.2f m/s requested: mean %.3f m/s over the last 10 s\n", speed, mean);
   EXPECT_NEAR(mean, speed, 0.03 * speed);
 }
 
 INSTANTIATE_TEST_SUITE_P(Speeds, RunSpeed, ::testing::Values(2.5, 3.0, 4.0, 5.0),
                          [](const ::testing::TestParamInfo<double>& info) {
                            return "at_" + std::to_string(static_cast<int>(info.param * 10)) + "_dm_per_s";
+                         });
+INSTANTIATE_TEST_SUITE_P(BetweenTheTunedSets, RunSpeed, ::testing::Values(3.5, 3.75, 4.25),
+                         [](const ::testing::TestParamInfo<double>& info) {
+                           return "at_" + std::to_string(static_cast<int>(info.param * 100 + 0.5)) + "_cm_per_s";
                          });
 
 }  // namespace

@@ -53,6 +53,8 @@ const std::vector<RunField>& runFields() {
     {"ground_speed_match", &RunParameters::groundSpeedMatch, false},
     {"foot_pitch_touchdown_deg", &RunParameters::footPitchTouchdown, true},
     {"stance_duration_initial", &RunParameters::stanceDurationInitial, false},
+    {"placement_stance_max", &RunParameters::placementStanceMax, false},
+    {"placement_stance_fade", &RunParameters::placementStanceFade, false},
     {"toe_contact_fraction", &RunParameters::toeContactFraction, false},
     {"toe_on_rebound", &RunParameters::toeOnRebound, false},
     {"thrust_com_ahead", &RunParameters::thrustComAhead, false},
@@ -662,7 +664,19 @@ void RunController::computeTargets(const SimTK::State& state) {
     // Equations 2–3 in the heading frame (θ = 0 there), then the leg length at touchdown gives
     // z_hh and the leg's inverse kinematics the hip and knee.
     const Vec2 desiredVelocity = desiredSpeed(t) * Vec2(std::cos(steeringAngle_), std::sin(steeringAngle_));
-    Vec2 hh = footPlacement(stanceEstimate_, Vec2(velocity[0], velocity[1]), desiredVelocity, 0, footLength_,
+    // Equation 2's t_s, no longer than placement_stance_max (docs/running.md, round 18). The
+    // gait limps: left and right stances alternate by 10-20 % (docs/gait.md), and the previous
+    // stance's duration fed that alternation back into the next placement; above 3 m/s the speed
+    // integral then sat at its limit, and 3.5-4.25 m/s ran 2-10 % slow or surged. A standing
+    // start's first stances are long (0.3 s) and its acceleration was tuned with them, so there
+    // the bound comes in over placement_stance_fade after its ramp reaches the shot's speed.
+    double boundWeight = 1;
+    if (standingStart_)
+      boundWeight = p_.placementStanceFade > 0
+                        ? std::clamp((rampUpSpeed(t) - choreographySpeed(t)) / (schedule_.base.startAcceleration * p_.placementStanceFade), 0.0, 1.0)
+                        : (rampUpSpeed(t) < choreographySpeed(t) ? 0.0 : 1.0);
+    const double tsPlacement = stanceEstimate_ - boundWeight * std::max(0.0, stanceEstimate_ - p_.placementStanceMax);
+    Vec2 hh = footPlacement(tsPlacement, Vec2(velocity[0], velocity[1]), desiredVelocity, 0, footLength_,
                             stopping_ ? p_.stopSpeedGain : p_.speedGain);
     // Equation 3's sideways term, optionally with its own gain and from the mean velocity of the
     // last step (liftoff to liftoff: a stance and a flight): the velocity of one flight swings

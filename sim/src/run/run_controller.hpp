@@ -41,6 +41,8 @@ struct RunParameters {
   double groundSpeedMatch = 0.08;    // m, extra forward reach of the swing foot early in flight
   double footPitchTouchdown = -0.15; // rad, foot angle to the ground at touchdown (< 0: toes up)
   double stanceDurationInitial = 0.22; // s, t_s before the first stance has been measured
+  double placementStanceMax = 10;      // s, equation 2's t_s is the previous stance's duration, but no longer than this
+  double placementStanceFade = 0;     // s: after a standing start's ramp, that bound comes in over this long (0: at once)
   // Stance.
   double toeContactFraction = 0.4;   // of the expected stance duration: heel-and-toe → toe
   double thrustComAhead = 10;        // m: heel-and-toe → toe only once the stance ankle is at most this far ahead of the COM (10: off)
