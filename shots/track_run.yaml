@@ -5,12 +5,12 @@
 #
 # Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
 # - it does not stop: stopping from 4 m/s at a path end on the back straight (x 30) falls at
-#   every start speed 3.96-4.04 m/s, while braking or (at 4.00) 1.1 s after the stand takes
-#   over; slowing to 3 m/s first, at 40 or 43 s, falls in that change (docs/running.md,
-#   "Round 13" and "Round 15"; `tools/tune_run/track.py --stop-at 30 --seconds 65`);
-# - at 3.96-4.04 m/s the same shot runs its 50 s too, but strays up to 0.73 m from the lane line
-#   (docs/running.md, "Round 14");
-# - the runner stays within 0.41 m of the lane line after the first 3 s;
+#   start speeds 3.96 / 4.00 while braking (52.4 / 51.7 s), at 3.98 0.8 s after the stand takes
+#   over (round 18), and 4.02 falls on the back straight before it (docs/running.md, "Round 15"
+#   and "Round 18"; `tools/tune_run/track.py --stop-at 30 --seconds 65`);
+# - at 3.96 / 3.98 / 4.04 m/s the same shot runs its 50 s too, within 0.49 / 0.54 / 0.40 m of
+#   the lane line, but at 4.02 m/s it falls at 37.8 s (docs/running.md, "Round 18");
+# - the runner stays within 0.27 m of the lane line after the first 3 s;
 # - 1 200 frames: the default render takes about 50 minutes on two cores (BENCHMARKS.md, ~2.6 s
 #   a frame); `make -f Makefile.shots track_run-preview` or `athletics render --frames` for less.
 # World frame: Z up, ground z = 0, metres, seconds; angles in degrees.
