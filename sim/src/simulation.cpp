@@ -189,9 +189,10 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
 
   // A failed step is first retried from the last accepted state with the integrator started
   // afresh (order 1, a new Jacobian and step size), at most this many times per run: a still
-  // stand on its toes once made CPodes' error test fail down to its minimum step (1.3e-6 s),
-  // and the restarted integrator went on through it (docs/running.md, round 18). Nothing about
-  // the motion changes: the state is the one the integrator had accepted.
+  // stand made CPodes' error test fail down to its minimum step (h 1.3e-6 s; round 9 saw it
+  // as a heel's load went to 0), and the restarted integrator went on through it
+  // (docs/running.md, round 18). Nothing about the motion changes: the state is the one the
+  // integrator had accepted.
   constexpr int kMaxIntegratorRestarts = 8;
   int restarts = 0;
   try {
@@ -214,6 +215,7 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
               ++restarts;
               const State resume = integrator.getState();
               integrator.initialize(resume);
+              --attempt;  // a restart is not a stall: the restarts' own bound ends the loop
               continue;
             }
             std::string reason = failure.getMessageText();
