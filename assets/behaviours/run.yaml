@@ -17,6 +17,15 @@ run:
   # base set's steady share (-0.115 m at 3 m/s) makes a 3 m/s start fall at 1.3 s, so it starts
   # from 0 as before. docs/running.md, round 17.
   speed_integral_start: 0
+  # The share steady running holds the integral at, this set's speed (m): the mean over 10-20 s
+  # of a 20 s running start, at the liftoffs (round 19, a private build's trace; 3.0 m/s:
+  # -0.008, 3.25: -0.076, 3.5: -0.115, 3.75: -0.129, 4.0: -0.111, 4.5: -0.132, 5.0: +0.002).
+  # While a slow-down is paced, the share is raised descent_integral_floor of the way to the
+  # steady share of the speed asked for now (interpolated between the sets), so the placement
+  # brakes as the speed comes down instead of waiting for the integral (0: off; docs/running.md,
+  # round 19: 3 -> 4 -> 3 m/s ends at 2.93-2.96 m/s over its last 3 s at four nudges, was 3.39-3.46).
+  speed_integral_steady: -0.008
+  descent_integral_floor: 1
   # A change of speed (a ramp of the shot's speed keys) is paced: until the runner is within
   # 0.05 m/s of the new speed, the speed asked for stays within speed_lead_max above and
   # speed_trail_max below the measured one (filtered over 0.3 s), and the stance pitch target
@@ -181,6 +190,7 @@ by_speed:
   - speed: 2.5                 # the base set, as tuned for 2.5-3 m/s
   - speed: 3.0                 # the base set
   - speed: 4.0
+    speed_integral_steady: -0.111  # round 19: measured, as the base set's
     speed_integral_gain: 0.1       # round 18 by hand (CMA-ES: 0.170924): with placement_stance_max the speed swung +-0.5 m/s with a ~4 s period on track_run's curve, 3 of 5 starts fell
     speed_integral_limit: 0.163929
     speed_integral_start: -0.164 # round 17: its steady share, at this set's limit
@@ -215,6 +225,7 @@ by_speed:
     lateral_speed_gain: 0.1      # round 13: the standing start at 4 m/s within 0.26 m of its path
     lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
+    speed_integral_steady: 0.002   # round 19: measured, as the base set's
     speed_integral_gain: 0.157831
     speed_integral_limit: 0.151724
     speed_gain: 0.0617142

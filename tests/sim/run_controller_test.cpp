@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -192,6 +193,30 @@ TEST(RunStart, KeepsItsSpeedThroughTheFirstSteps) {
     slowest = std::min(slowest, sum / window);
   }
   EXPECT_GT(slowest, 3.4);
+}
+
+// A paced slow-down brakes at the rate the runner slows: the speed integral's share is raised
+// towards the steady share of the speed asked for now (descent_integral_floor, round 19).
+// 4 -> 3 m/s (a key at 2 s, 1 s ramp): the mean forward speed over 6-7 s is 3.42 m/s, coming
+// down ~0.13 m/s per second from 4.04 m/s over 2-3 s. With the floor off (0) the runner is still
+// at 4.00 m/s there: the integral climbs the 0.1 m to the 3 m/s share at 0.01 m/s.
+TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
+  const Shot shot = run_testing::runShot("run_slow_down", 7.0,
+                                         "    start: {position: [0, 0], heading: 0, speed: 4.0}\n"
+                                         "    choreography:\n"
+                                         "      - {time: 0, speed: 4.0, heading: 0, ramp: 0}\n"
+                                         "      - {time: 2, speed: 3.0, ramp: 1}\n");
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  const SimRecording recording = runSimulation(shot, config);  // a fall throws
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < recording.time.size(); ++i)
+    if (recording.time[i] >= 6.0) sum += recording.actors.at(0).comVelocity[3 * i], ++n;
+  ASSERT_GT(n, 0);
+  std::printf("[ slow     ] 4 -> 3 m/s: mean %.3f m/s over 6-7 s\n", sum / n);
+  EXPECT_LT(sum / n, 3.7);
+  EXPECT_GT(sum / n, 2.9);  // slowing, not falling back below the speed asked for
 }
 
 // The standing start (start.speed 0): the stand behaviour leans the body forward ('start'),
