@@ -20,12 +20,14 @@ run:
   # The share steady running holds the integral at, this set's speed (m): the mean over 10-20 s
   # of a 20 s running start, at the liftoffs (round 19, a private build's trace; 3.0 m/s:
   # -0.008, 3.25: -0.076, 3.5: -0.115, 3.75: -0.129, 4.0: -0.111, 4.5: -0.132, 5.0: +0.002).
-  # While a slow-down is paced, the share is raised descent_integral_floor of the way to the
-  # steady share of the speed asked for now (interpolated between the sets), so the placement
-  # brakes as the speed comes down instead of waiting for the integral (0: off; docs/running.md,
-  # round 19: 3 -> 4 -> 3 m/s ends at 2.93-2.96 m/s over its last 3 s at four nudges, was 3.39-3.46).
+  # While a slow-down is paced, the share rises at least at descent_integral_rate (m/s) towards
+  # the steady share of the speed asked for now (interpolated between the sets), so the
+  # placement brakes as the speed comes down instead of waiting for the integral (0: off).
+  # Chosen by hand with tools/tune_run/change.py 4 on eight nudges (docs/running.md, round 19):
+  # 0.02: 7 of 8 hold, 0.05: 8 of 8 (last 3 s 2.81-3.08 m/s), 0.1: 7 of 8, at once: 6 of 8;
+  # off: 8 of 8 hold but none comes down (3.31-3.59 m/s over the last 3 s).
   speed_integral_steady: -0.008
-  descent_integral_floor: 1
+  descent_integral_rate: 0.05
   # A change of speed (a ramp of the shot's speed keys) is paced: until the runner is within
   # 0.05 m/s of the new speed, the speed asked for stays within speed_lead_max above and
   # speed_trail_max below the measured one (filtered over 0.3 s), and the stance pitch target

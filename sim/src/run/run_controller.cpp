@@ -40,7 +40,7 @@ const std::vector<RunField>& runFields() {
     {"speed_integral_limit", &RunParameters::speedIntegralLimit, false},
     {"speed_integral_start", &RunParameters::speedIntegralStart, false},
     {"speed_integral_steady", &RunParameters::speedIntegralSteady, false},
-    {"descent_integral_floor", &RunParameters::descentIntegralFloor, false},
+    {"descent_integral_rate", &RunParameters::descentIntegralRate, false},
     {"speed_lead_max", &RunParameters::speedLeadMax, false},
     {"speed_trail_max", &RunParameters::speedTrailMax, false},
     {"acceleration_lean_gain", &RunParameters::accelerationLeanGain, false},
@@ -948,15 +948,15 @@ void RunController::update(const SimTK::State& state) {
     if (!stopping_) speedErrorIntegral_ += (forward - reference) * dt;
     if (p_.speedIntegralGain > 0)  // anti-windup: no more than the offset's clamp
       speedErrorIntegral_ = std::clamp(speedErrorIntegral_, -p_.speedIntegralLimit / p_.speedIntegralGain, p_.speedIntegralLimit / p_.speedIntegralGain);
-    // A paced slow-down: the integral's share of the placement is raised at least
-    // descent_integral_floor of the way to the steady share of the speed asked for now. Steady
-    // running holds the share near -0.11 m at 3.5-4.5 m/s and near 0 at 3 m/s; paced at
+    // A paced slow-down: the integral's share of the placement rises at least at
+    // descent_integral_rate towards the steady share of the speed asked for now. Steady running
+    // holds the share near -0.11 m at 3.5-4.5 m/s and near 0 at 3 m/s; paced at
     // speed_trail_max (0.1 m/s of error), the integral alone climbed that 0.1 m at 0.01 m/s,
     // and 4 -> 3 m/s took 10 s (docs/running.md, round 19). The speed asked for falls only as
-    // fast as the runner slows, so the floor follows the runner's own deceleration.
-    if (pacing_ && p_.descentIntegralFloor > 0 && p_.speedIntegralGain > 0 && choreographySpeed(t) < reference) {
+    // fast as the runner slows, so the steady share it gives follows the runner's deceleration.
+    if (pacing_ && p_.descentIntegralRate > 0 && p_.speedIntegralGain > 0 && choreographySpeed(t) < reference) {
       const double share = p_.speedIntegralGain * speedErrorIntegral_;
-      const double floor = share + p_.descentIntegralFloor * (p_.speedIntegralSteady - share);
+      const double floor = std::min(p_.speedIntegralSteady, share + p_.descentIntegralRate * dt);
       if (share < floor) speedErrorIntegral_ = floor / p_.speedIntegralGain;
     }
   }

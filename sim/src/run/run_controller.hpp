@@ -28,7 +28,7 @@ struct RunParameters {
   double speedIntegralGain = 0;      // 1/s: hip-to-heel offset per m of accumulated speed error (∫(ẋ − ẋd) dt), not in the paper
   double speedIntegralStart = 0;     // m: the integral's share of the placement a running start begins with (4.0 set: its steady share)
   double speedIntegralSteady = 0;    // m: the integral's share that steady running at this set's speed holds (measured)
-  double descentIntegralFloor = 0;   // 0-1: while a slow-down is paced, the share is raised this far towards speed_integral_steady (0: off)
+  double descentIntegralRate = 0;    // m/s: while a slow-down is paced, the share rises at least this fast towards speed_integral_steady (0: off)
   double speedLeadMax = 10;          // m/s: while a change of speed is paced, the speed asked for is at most this above the measured one (10: off)
   double speedTrailMax = 10;         // m/s: ... and at most this below it (10: off)
   double accelerationLeanGain = 0;   // × atan(a/g), a the rate of the paced speed asked for: the stance pitch target leans into it
