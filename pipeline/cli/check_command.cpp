@@ -49,8 +49,8 @@ std::string runSummary(const Actor& actor) {
     std::snprintf(text, sizeof text, "; path %.1f m, %s", path.length(), plural(corners, "corner").c_str());
     line += text;
     if (corners > 0) {
-      // The corner's limit, or the runner's top speed if that comes first.
-      const double holds = std::min(kRunMaxSpeed, std::floor(100 * std::sqrt(kRunMaxLateralAcceleration * path.minimumRadius())) / 100);
+      // The corner's limit, or the runner's top speed on a path if that comes first.
+      const double holds = std::min(kRunMaxPathSpeed, std::floor(100 * std::sqrt(kRunMaxLateralAcceleration * path.minimumRadius())) / 100);
       std::snprintf(text, sizeof text, ", tightest radius %g m (holds up to %g m/s)", path.minimumRadius(), holds);
       line += text;
     }

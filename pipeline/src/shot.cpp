@@ -687,7 +687,7 @@ struct Loader {
     if (auto v = m.get("configuration")) actor.configuration = v->choice(assets.configurations(), "configuration");
     actor.behaviour = m.require("behaviour").choice(behaviourNames(), "behaviour");
     const bool runs = actor.behaviour == "run";
-    std::optional<Value> startPosition, startHeading;
+    std::optional<Value> startPosition, startHeading, startSpeed;
     if (auto start = m.get("start")) {
       const Map s = start->map({"position", "heading", "speed"});
       if ((startPosition = s.get("position"))) {
@@ -695,7 +695,7 @@ struct Loader {
         actor.startPosition = {p[0], p[1], p.size() > 2 ? p[2] : 0.0};
       }
       if ((startHeading = s.get("heading"))) actor.startHeadingRad = startHeading->angleRad(Range::between(-360, 360, "deg"));
-      if (auto v = s.get("speed")) actor.startSpeed = runs ? readRunStartSpeed(*v) : v->number(Range::between(0, 5, "m/s"));
+      if ((startSpeed = s.get("speed"))) actor.startSpeed = runs ? readRunStartSpeed(*startSpeed) : startSpeed->number(Range::between(0, 5, "m/s"));
     }
     if (auto v = m.get("allow_fall")) actor.allowFall = v->boolean();
     if (auto v = m.get("beyond_limits")) actor.beyondLimits = v->boolean();
@@ -705,6 +705,9 @@ struct Loader {
       const BehaviourSpec& behaviour = findBehaviour(actor.behaviour);
       for (const Value& key : choreography->items()) actor.choreography.push_back(readKey(key, behaviour, actor));
       if (runs) checkRunSpeedChanges(actor, choreography->items());
+      if (runs && actor.path) checkRunPathSpeeds(actor, choreography->items(), startSpeed);
+    } else if (runs && actor.path) {
+      checkRunPathSpeeds(actor, {}, startSpeed);
     }
     if (actor.path) checkRunPath(actor, pathPoints, startPosition, startHeading);
     return actor;
@@ -752,6 +755,24 @@ struct Loader {
                      " m/s; a larger change as several keys, each reached before the next)" + kBeyondLimitsHint);
       }
       before = speed;
+    }
+  }
+
+  // A run on a path against the fastest speed the runner follows one (kRunMaxPathSpeed,
+  // shot.hpp): start.speed and every speed key, blamed where it is written.
+  static void checkRunPathSpeeds(const Actor& actor, const std::vector<Value>& keys, const std::optional<Value>& startSpeed) {
+    if (actor.beyondLimits) return;  // asked for: the shot measures the runner beyond its limits
+    const auto check = [](const Value& where, double speed) {
+      if (speed <= kRunMaxPathSpeed) return;
+      where.fail(formatNumber(speed) + " m/s on a path is faster than the runner follows one; supported on a path: " +
+                 formatNumber(kRunMinSpeed) + "–" + formatNumber(kRunMaxPathSpeed) + " m/s (up to " +
+                 formatNumber(kRunMaxSpeed) + " m/s without a path, steered by start.heading and heading keys)" +
+                 kBeyondLimitsHint);
+    };
+    if (startSpeed) check(*startSpeed, actor.startSpeed);
+    for (std::size_t i = 0; i < actor.choreography.size() && i < keys.size(); ++i) {
+      const auto found = actor.choreography[i].numbers.find("speed");
+      if (found != actor.choreography[i].numbers.end()) check(keys[i], found->second);
     }
   }
 

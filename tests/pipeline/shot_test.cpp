@@ -551,7 +551,7 @@ TEST_F(ShotTest, RunTakesNoPose) {
 namespace athletics {
 namespace {
 
-// A runner on a 90° corner of radius 16 m at 4 m/s, stopping on a cue: 4²/16 = 1 m/s², the most
+// A runner on a 90° corner of radius 32 m at 4 m/s, stopping on a cue: 4²/32 = 0.5 m/s², the most
 // sideways acceleration check allows (kRunMaxLateralAcceleration). The turn, radius 6 m
 // at 4 m/s, is beyond what the run controller holds and so rejected.
 const char* kRunPath =
@@ -564,24 +564,24 @@ const char* kRunPath =
     "    behaviour: run\n"                                  // 7
     "    start: {speed: 4}\n"                               // 8
     "    path:\n"                                           // 9
-    "      corner_radius: 16\n"                             // 10
-    "      points: [[0, 0], [20, 0], [20, 20]]\n"           // 11
+    "      corner_radius: 32\n"                             // 10
+    "      points: [[0, 0], [40, 0], [40, 40]]\n"           // 11
     "    choreography:\n"                                   // 12
     "      - {time: 0, speed: 4}\n"                         // 13
     "      - {time: 8, stop: true}\n";                      // 14
 
-const char* kPathPoints = "[[0, 0], [20, 0], [20, 20]]";
+const char* kPathPoints = "[[0, 0], [40, 0], [40, 40]]";
 
 TEST_F(ShotTest, RunPathAndStopAreRead) {
   const Shot shot = load(kRunPath);
   const Actor& bob = shot.actors.at(0);
   ASSERT_TRUE(bob.path);
   ASSERT_EQ(bob.path->waypoints.size(), 3u);
-  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].x, 20);
-  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 16);
+  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].x, 40);
+  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 32);
   EXPECT_DOUBLE_EQ(bob.path->waypoints[0].cornerRadius, 0);  // the ends are not corners
   EXPECT_DOUBLE_EQ(bob.path->waypoints[2].cornerRadius, 0);
-  EXPECT_DOUBLE_EQ(bob.path->cornerRadius, 16);
+  EXPECT_DOUBLE_EQ(bob.path->cornerRadius, 32);
   EXPECT_TRUE(bob.path->stopAtEnd);
   EXPECT_EQ(bob.choreography.at(1).numbers.at("stop"), 1);
   EXPECT_EQ(bob.choreography.at(1).numbers.size(), 1u);
@@ -589,9 +589,9 @@ TEST_F(ShotTest, RunPathAndStopAreRead) {
 
 TEST_F(ShotTest, RunPathSetsTheStartAndItsOwnRadii) {
   const Shot shot = load(replaced(replaced(kRunPath, "    start: {speed: 4}\n", ""), kPathPoints,
-                                  "[[0, 0], [0, 20, 18], [20, 20]]"));  // 18 m of each 20 m segment
+                                  "[[0, 0], [0, 40, 36], [40, 40]]"));  // 36 m of each 40 m segment
   const Actor& bob = shot.actors.at(0);
-  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 18);  // its own radius over corner_radius
+  EXPECT_DOUBLE_EQ(bob.path->waypoints[1].cornerRadius, 36);  // its own radius over corner_radius
   EXPECT_DOUBLE_EQ(bob.startSpeed, 0);                       // from a stand
   EXPECT_NEAR(bob.startHeadingRad, M_PI / 2, 1e-12);         // along the first segment, +Y
   EXPECT_DOUBLE_EQ(bob.startPosition[0], 0);
@@ -602,9 +602,9 @@ TEST_F(ShotTest, RunPathSetsTheStartAndItsOwnRadii) {
 }
 
 TEST_F(ShotTest, RunPathWithoutStopAtEnd) {
-  const Shot shot = load(replaced(kRunPath, "      corner_radius: 16\n", "      corner_radius: 16\n      stop_at_end: false\n"));
+  const Shot shot = load(replaced(kRunPath, "      corner_radius: 32\n", "      corner_radius: 32\n      stop_at_end: false\n"));
   EXPECT_FALSE(shot.actors[0].path->stopAtEnd);
-  expectError(replaced(kRunPath, "      corner_radius: 16\n", "      corner_radius: 16\n      stop_at_end: maybe\n"), 11,
+  expectError(replaced(kRunPath, "      corner_radius: 32\n", "      corner_radius: 32\n      stop_at_end: maybe\n"), 11,
               20, "actors[0].path.stop_at_end", "expected true or false");
 }
 
@@ -651,7 +651,7 @@ TEST_F(ShotTest, PathDoublingBack) {
 }
 
 TEST_F(ShotTest, PathCornerWithoutARadius) {
-  expectError(replaced(kRunPath, "      corner_radius: 16\n", ""), 10, 24, "actors[0].path.points[1]",
+  expectError(replaced(kRunPath, "      corner_radius: 32\n", ""), 10, 24, "actors[0].path.points[1]",
               "the path turns 90° here and the corner has no radius: give the path a corner_radius");
 }
 
@@ -665,13 +665,13 @@ TEST_F(ShotTest, PathRadiusOnAnEndPoint) {
 TEST_F(ShotTest, PathRadiusMustBePositive) {
   expectError(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0, 0], [20, 20]]"), 11, 32,
               "actors[0].path.points[1][2]", "allowed: > 0 m");
-  expectError(replaced(kRunPath, "corner_radius: 16", "corner_radius: -16"), 10, 22, "actors[0].path.corner_radius",
+  expectError(replaced(kRunPath, "corner_radius: 32", "corner_radius: -32"), 10, 22, "actors[0].path.corner_radius",
               "allowed: > 0 m");
 }
 
 TEST_F(ShotTest, PathArcLongerThanItsSegment) {
   // A 90° corner of radius 12 needs 12 m of each segment; the first is 10 m.
-  expectError(replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [10, 0], [10, 30]]"), "corner_radius: 16",
+  expectError(replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [10, 0], [10, 30]]"), "corner_radius: 32",
                        "corner_radius: 12"),
               11, 24, "actors[0].path.points[1]",
               "the corner's arc (radius 12 m, turn 90°) needs 12 m (R·tan(θ/2)) of the segment to points[0] [0, 0], "
@@ -681,7 +681,7 @@ TEST_F(ShotTest, PathArcLongerThanItsSegment) {
 TEST_F(ShotTest, PathNeighbouringArcsOverlap) {
   // Two 90° corners 8 m apart with radius 6: 6 + 6 > 8 m; the later corner may have 2 m. The
   // geometry is checked before the speed, so radius 6 (too tight at 4 m/s) still reports this.
-  expectError(replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0], [20, 8], [40, 8]]"), "corner_radius: 16",
+  expectError(replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0], [20, 8], [40, 8]]"), "corner_radius: 32",
                        "corner_radius: 6"),
               11, 33,
               "actors[0].path.points[2]",
@@ -689,40 +689,57 @@ TEST_F(ShotTest, PathNeighbouringArcsOverlap) {
 }
 
 TEST_F(ShotTest, PathCornerTooTightForTheSpeed) {
-  // v²/R ≤ 1 m/s²: at 4 m/s the radius must be at least 16 m (the fixture's, exactly at the limit).
-  expectError(replaced(kRunPath, "corner_radius: 16", "corner_radius: 15"), 11, 24, "actors[0].path.points[1]",
-              "corner radius 15 m is too tight at 4 m/s (start.speed, the fastest this run asks for): v²/R = 1.06667 "
-              "m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 4 m/s: radius ≥ 16 m, "
-              "or a run of at most 3.87 m/s for this radius");
+  // v²/R ≤ 0.5 m/s²: at 4 m/s the radius must be at least 32 m (the fixture's, exactly at the limit).
+  expectError(replaced(kRunPath, "corner_radius: 32", "corner_radius: 31"), 11, 24, "actors[0].path.points[1]",
+              "corner radius 31 m is too tight at 4 m/s (start.speed, the fastest this run asks for): v²/R = 0.516129 "
+              "m/s² is more sideways acceleration than the runner holds (0.5 m/s²); supported at 4 m/s: radius ≥ 32 m, "
+              "or a run of at most 3.93 m/s for this radius");
   EXPECT_NO_THROW(load(kRunPath));
-  // At 4.5 m/s (a later key) the limit is 20.25 m, whatever the speed on the straight before it;
-  // the segments are 30 m so that such an arc fits.
+  // At 4.5 m/s (a later key) the limit is 40.5 m, whatever the speed on the straight before it;
+  // the segments are 50 m so that such an arc fits.
   const std::string faster = replaced(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8, speed: 4.5}"), kPathPoints,
-                                      "[[0, 0], [30, 0], [30, 30]]");
+                                      "[[0, 0], [50, 0], [50, 50]]");
   expectError(faster, 11, 24, "actors[0].path.points[1]",
-              "corner radius 16 m is too tight at 4.5 m/s (choreography[1].speed, the fastest this run asks for): "
-              "v²/R = 1.26562 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 4.5 m/s: "
-              "radius ≥ 20.25 m, or a run of at most 4 m/s for this radius");
-  expectError(replaced(faster, "corner_radius: 16", "corner_radius: 20.2"), 11, 24, "actors[0].path.points[1]",
-              "supported at 4.5 m/s: radius ≥ 20.25 m, or a run of at most 4.49 m/s for this radius");
-  EXPECT_NO_THROW(load(replaced(faster, "corner_radius: 16", "corner_radius: 20.25")));
+              "corner radius 32 m is too tight at 4.5 m/s (choreography[1].speed, the fastest this run asks for): "
+              "v²/R = 0.632812 m/s² is more sideways acceleration than the runner holds (0.5 m/s²); supported at 4.5 m/s: "
+              "radius ≥ 40.5 m, or a run of at most 4 m/s for this radius");
+  expectError(replaced(faster, "corner_radius: 32", "corner_radius: 40.4"), 11, 24, "actors[0].path.points[1]",
+              "supported at 4.5 m/s: radius ≥ 40.5 m, or a run of at most 4.49 m/s for this radius");
+  EXPECT_NO_THROW(load(replaced(faster, "corner_radius: 32", "corner_radius: 40.5")));
+}
+
+// A run on a path asks for at most kRunMaxPathSpeed (4.5 m/s): the runner does not follow a
+// path at 5 m/s, straight or not (docs/running.md, round 19). The error is at the speed's line.
+TEST_F(ShotTest, PathSpeedAboveWhatTheRunnerFollows) {
+  const std::string wide = replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [60, 0], [60, 60]]"), "corner_radius: 32",
+                                    "corner_radius: 50");  // 5²/50 = 0.5 m/s²: the corner itself would hold
+  const std::string five = replaced(replaced(wide, "{speed: 4}", "{speed: 5}"), "{time: 0, speed: 4}", "{time: 0, speed: 5}");
+  expectError(five, 8, 20, "actors[0].start.speed",
+              "5 m/s on a path is faster than the runner follows one; supported on a path: 2.5–4.5 m/s (up to 5 m/s "
+              "without a path, steered by start.heading and heading keys); beyond_limits: true on the actor loads it "
+              "anyway");
+  // (A speed key above 4.5 m/s is a change of speed check rejects first, kRunMaxChangingSpeed.)
+  EXPECT_NO_THROW(load(replaced(wide, "{time: 8, stop: true}", "{time: 8, speed: 4.5, ramp: 1}")));
+  // Without a path, 5 m/s is a steady run.
+  EXPECT_NO_THROW(load(replaced(five, "    path:\n      corner_radius: 50\n      points: [[0, 0], [60, 0], [60, 60]]\n", "")));
+  EXPECT_NO_THROW(load(replaced(five, "start: {speed: 5}\n", "start: {speed: 5}\n    beyond_limits: true\n")));
 }
 
 // beyond_limits: true loads what the runner does not hold (the turn, radius 6 m at 4 m/s;
 // a change from 3 to 5 m/s), so that a shot can measure the controller there. The geometry and
 // the speed keys' range are still checked; the flag does not change the simulation's inputs.
 TEST_F(ShotTest, BeyondLimitsLoadsCornersAndChangesTheRunnerDoesNotHold) {
-  const std::string turn = replaced(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"), "    start: {speed: 4}\n",
+  const std::string turn = replaced(replaced(kRunPath, "corner_radius: 32", "corner_radius: 6"), "    start: {speed: 4}\n",
                                     "    start: {speed: 4}\n    beyond_limits: true\n");
   const Shot shot = load(turn);
   EXPECT_TRUE(shot.actors.at(0).beyondLimits);
   EXPECT_DOUBLE_EQ(shot.actors.at(0).path->waypoints.at(1).cornerRadius, 6);
-  expectError(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"), 11, 24, "actors[0].path.points[1]",
-              "needs radius ≥ 6.25 m); beyond_limits: true on the actor loads it anyway, to measure the runner there (expect falls)");
+  expectError(replaced(kRunPath, "corner_radius: 32", "corner_radius: 6"), 11, 24, "actors[0].path.points[1]",
+              "needs radius ≥ 12.5 m); beyond_limits: true on the actor loads it anyway, to measure the runner there (expect falls)");
   EXPECT_NO_THROW(load(replaced(turn, "{time: 8, stop: true}", "{time: 8, speed: 5, ramp: 2}")));  // 4 -> 5 m/s
   EXPECT_FALSE(load(kRunPath).actors.at(0).beyondLimits);
   // Still checked: an arc that does not fit between its neighbours, and a speed out of the run range.
-  expectError(replaced(turn, "corner_radius: 6", "corner_radius: 25"), 12, 24, "actors[0].path.points[1]", "needs 25 m");
+  expectError(replaced(turn, "corner_radius: 6", "corner_radius: 45"), 12, 24, "actors[0].path.points[1]", "needs 45 m");
   expectError(replaced(turn, "{time: 8, stop: true}", "{time: 8, speed: 8}"), 15, 26, "actors[0].choreography[1].speed",
               "out of range");
   // What the simulation reads is the same with and without it (the stage's cache does not change).
@@ -735,26 +752,26 @@ TEST_F(ShotTest, BeyondLimitsLoadsCornersAndChangesTheRunnerDoesNotHold) {
 }
 
 TEST_F(ShotTest, PathCornerCheckedAtTheDefaultSpeedUnlessAKeySetsOneAtZero) {
-  std::string fromStand = replaced(replaced(kRunPath, "    start: {speed: 4}\n", ""), "corner_radius: 16",
-                                   "corner_radius: 6.25");
-  // 2.5 m/s from t = 0: 2.5²/6.25 = 1 m/s², allowed.
+  std::string fromStand = replaced(replaced(kRunPath, "    start: {speed: 4}\n", ""), "corner_radius: 32",
+                                   "corner_radius: 12.5");
+  // 2.5 m/s from t = 0: 2.5²/12.5 = 0.5 m/s², allowed.
   EXPECT_NO_THROW(load(replaced(fromStand, "{time: 0, speed: 4}", "{time: 0, speed: 2.5}")));
-  // Below what even the slowest run holds: 2.5²/1 = 6.25 m.
-  expectError(replaced(replaced(fromStand, "{time: 0, speed: 4}", "{time: 0, speed: 2.5}"), "corner_radius: 6.25",
-                       "corner_radius: 6"),
+  // Below what even the slowest run holds: 2.5²/0.5 = 12.5 m.
+  expectError(replaced(replaced(fromStand, "{time: 0, speed: 4}", "{time: 0, speed: 2.5}"), "corner_radius: 12.5",
+                       "corner_radius: 12"),
               10, 24, "actors[0].path.points[1]",
-              "corner radius 6 m is too tight at 2.5 m/s (choreography[0].speed, the fastest this run asks for): "
-              "v²/R = 1.04167 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at "
-              "2.5 m/s: radius ≥ 6.25 m (even at the runner's slowest 2.5 m/s a corner needs radius ≥ 6.25 m)");
-  // Until t = 1 the runner runs towards its default 3 m/s: 3²/6.25 = 1.44 m/s², too tight; 3 m/s
-  // needs 9 m.
+              "corner radius 12 m is too tight at 2.5 m/s (choreography[0].speed, the fastest this run asks for): "
+              "v²/R = 0.520833 m/s² is more sideways acceleration than the runner holds (0.5 m/s²); supported at "
+              "2.5 m/s: radius ≥ 12.5 m (even at the runner's slowest 2.5 m/s a corner needs radius ≥ 12.5 m)");
+  // Until t = 1 the runner runs towards its default 3 m/s: 3²/12.5 = 0.72 m/s², too tight; 3 m/s
+  // needs 18 m.
   expectError(replaced(fromStand, "{time: 0, speed: 4}", "{time: 1, speed: 2.5}"), 10, 24, "actors[0].path.points[1]",
               "at 3 m/s (the default run speed until a key sets one");
   expectError(replaced(fromStand, "{time: 0, speed: 4}", "{time: 1, speed: 2.5}"), 10, 24, "actors[0].path.points[1]",
-              "v²/R = 1.44 m/s² is more sideways acceleration than the runner holds (1 m/s²); supported at 3 m/s: "
-              "radius ≥ 9 m, or a run of at most 2.5 m/s for this radius");
+              "v²/R = 0.72 m/s² is more sideways acceleration than the runner holds (0.5 m/s²); supported at 3 m/s: "
+              "radius ≥ 18 m, or a run of at most 2.5 m/s for this radius");
   EXPECT_NO_THROW(load(replaced(replaced(fromStand, "{time: 0, speed: 4}", "{time: 1, speed: 2.5}"),
-                                "corner_radius: 6.25", "corner_radius: 9")));
+                                "corner_radius: 12.5", "corner_radius: 18")));
 }
 
 TEST_F(ShotTest, PathStartTooFarFromTheFirstPoint) {
@@ -774,7 +791,7 @@ TEST_F(ShotTest, HeadingKeyWithAPath) {
 }
 
 TEST_F(ShotTest, HeadingKeysWithoutAPath) {
-  std::string text = replaced(kRunPath, "    path:\n      corner_radius: 16\n      points: [[0, 0], [20, 0], [20, 20]]\n", "");
+  std::string text = replaced(kRunPath, "    path:\n      corner_radius: 32\n      points: [[0, 0], [40, 0], [40, 40]]\n", "");
   const Shot shot = load(replaced(text, "{time: 0, speed: 4}", "{time: 0, speed: 4, heading: 45}"));
   EXPECT_FALSE(shot.actors[0].path);
   EXPECT_NEAR(shot.actors[0].choreography[0].numbers.at("heading"), M_PI / 4, 1e-12);
@@ -801,11 +818,11 @@ TEST_F(ShotTest, NoKeyAfterAStop) {
 
 TEST_F(ShotTest, CanonicalChangesWithPathAndStop) {
   const std::string base = simInputsCanonical(load(kRunPath));
-  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "corner_radius: 16", "corner_radius: 17"))));
-  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0], [20, 21]]"))));
-  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, kPathPoints, "[[0, 0], [20, 0, 17], [20, 20]]"))));
-  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 16\n",
-                                                   "      corner_radius: 16\n      stop_at_end: false\n"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "corner_radius: 32", "corner_radius: 33"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, kPathPoints, "[[0, 0], [40, 0], [40, 41]]"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, kPathPoints, "[[0, 0], [40, 0, 33], [40, 40]]"))));
+  EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 32\n",
+                                                   "      corner_radius: 32\n      stop_at_end: false\n"))));
   EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "{time: 8, stop: true}", "{time: 8.5, stop: true}"))));
   EXPECT_NE(base, simInputsCanonical(load(replaced(kRunPath, "      - {time: 8, stop: true}\n", ""))));
 }
@@ -816,10 +833,10 @@ TEST_F(ShotTest, CanonicalWithAPathIgnoresRenderOnlyEdits) {
                                           "camera: {type: tracking, actor: bob}\n"
                                           "render: {samples: 64}\n")));
   // Block style, key order and comments inside the path block.
-  EXPECT_EQ(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 16\n      points: [[0, 0], [20, 0], [20, 20]]\n",
+  EXPECT_EQ(base, simInputsCanonical(load(replaced(kRunPath, "      corner_radius: 32\n      points: [[0, 0], [40, 0], [40, 40]]\n",
                                                    "      points:   # the straight, then the bend\n"
-                                                   "        - [0, 0]\n        - [20.0, 0]\n        - [20, 20]\n"
-                                                   "      corner_radius: 16.0\n"))));
+                                                   "        - [0, 0]\n        - [40.0, 0]\n        - [40, 40]\n"
+                                                   "      corner_radius: 32.0\n"))));
 }
 
 TEST_F(ShotTest, CheckCommandSummarisesARunner) {
@@ -831,18 +848,18 @@ TEST_F(ShotTest, CheckCommandSummarisesARunner) {
     return result.output;
   };
   const std::string output = check("shot.yaml", kRunPath);
-  EXPECT_NE(output.find("\n  bob: run at 4 m/s; path 33.1 m, 1 corner, tightest radius 16 m (holds up to 4 m/s);"
+  EXPECT_NE(output.find("\n  bob: run at 4 m/s; path 66.3 m, 1 corner, tightest radius 32 m (holds up to 4 m/s);"
                         " stops at 8 s or at the end of the path, whichever comes first\n"),
             std::string::npos)
       << output;
-  // A wide corner would hold faster than the runner runs: the summary says the top speed.
-  const std::string wide = check("wide.yaml", replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [40, 0], [40, 40]]"),
-                                                       "corner_radius: 16", "corner_radius: 36"));
-  EXPECT_NE(wide.find("tightest radius 36 m (holds up to 5 m/s)"), std::string::npos) << wide;
+  // A wide corner would hold faster than the runner follows a path: the summary says that speed.
+  const std::string wide = check("wide.yaml", replaced(replaced(kRunPath, kPathPoints, "[[0, 0], [60, 0], [60, 60]]"),
+                                                       "corner_radius: 32", "corner_radius: 50"));
+  EXPECT_NE(wide.find("tightest radius 50 m (holds up to 4.5 m/s)"), std::string::npos) << wide;
   // Beyond the limits: the summary says so.
-  const std::string tight = check("tight.yaml", replaced(replaced(kRunPath, "corner_radius: 16", "corner_radius: 6"),
+  const std::string tight = check("tight.yaml", replaced(replaced(kRunPath, "corner_radius: 32", "corner_radius: 6"),
                                                          "    start: {speed: 4}\n", "    start: {speed: 4}\n    beyond_limits: true\n"));
-  EXPECT_NE(tight.find("tightest radius 6 m (holds up to 2.44 m/s); beyond_limits: corners and changes of speed "
+  EXPECT_NE(tight.find("tightest radius 6 m (holds up to 1.73 m/s); beyond_limits: corners and changes of speed "
                        "are not held to what the runner holds;"),
             std::string::npos)
       << tight;

@@ -8,7 +8,7 @@ acceptance tests and the shots use, each through tune.py's trial (so the same sh
 private project root), and prints for each: how long it ran, its measure, and whether it holds.
 
 usage: suite.py [--yaml run.yaml] [--set KEY=VALUE ...] [--only NAME,NAME] [--jobs 2]
-                [--exe build-run/bin/athletics] [--nudges -0.01,0,0.01,0.02]
+                [--exe build-run/bin/athletics] [--nudges -0.01,0,0.01,0.02] [--corner-acceleration 0.5] [--corner-speeds 4,3,4.5]
 KEY may name a by_speed entry's constant as vSPEED:KEY (tune.py), or stand.yaml's as stand.KEY
 (try.py). Exit code 0 whatever holds.
 
@@ -17,7 +17,10 @@ Scenarios (speed m/s, seconds; "holds" = no fall to the end and the criterion):
   stand_path_3, _4        from a stand onto a straight path, 20 s: within 3 % over the last 10 s
   run_path_4              running start onto a straight path, 20 s: no fall
   stand_ramp_3            from a stand, 3 m/s over a 1 s ramp, no path, 20 s: no fall
-  corner_4_r16, corner_3_r9, corner_5_r25   90° corners at check's limit (1 m/s²), running start, to 3 s past the corner
+  corner_4_r32, corner_3_r18, corner_4.5_r40.5   90° corners at check's limit (0.5 m/s², kRunMaxLateralAcceleration;
+                          before round 19 1 m/s² and corner_4_r16, corner_3_r9, corner_5_r25), running start, to 3 s
+                          past the corner (--corner-acceleration A: radius v²/A instead, named by it, e.g.
+                          corner_4_r21.3; --corner-speeds: other speeds)
   change_3_4_3            3 -> 4 -> 3 m/s, 2 s ramps at 4 s and 10 s, 22 s: no fall (3 -> 5 is beyond what
                           `athletics check` allows since round 7: kRunMaxChangingSpeed)
   stop_3                  3 m/s, a stop key at 2 s, 11 s: ends in the stand behaviour, under 0.1 m/s over the last 2 s
@@ -46,8 +49,24 @@ for v in (3.0, 4.0):
 SCENARIOS.append(('run_path_4', 4.0, 20, dict(TUNE_PATH='[[0, 0], [300, 0]]'), 'time'))
 # From a stand, 3 m/s reached over a 1 s ramp, heading 0, no path: the acceptance stop's running part.
 SCENARIOS.append(('stand_ramp_3', 3.0, 20, dict(TUNE_STANDING='1', TUNE_RAMP='1'), 'time'))
-for name, (v, secs, env) in (('corner_4_r16', corner(4.0, 16, 20)), ('corner_3_r9', corner(3.0, 9, 20)), ('corner_5_r25', corner(5.0, 25, 40))):
-    SCENARIOS.append((name, v, secs, env, 'time'))
+
+
+DEFAULT_CORNERS = (0.5, (4.0, 3.0, 4.5))  # check's kRunMaxLateralAcceleration; kRunMaxPathSpeed
+
+
+def corner_scenarios(acceleration, speeds=(4.0, 3.0, 4.5)):
+    """The corners at these speeds, each of radius v^2 / acceleration (0.5 m/s^2 and 4, 3, 4.5 m/s:
+    check's limit, the default scenarios corner_4_r32, corner_3_r18, corner_4.5_r40.5), its legs
+    20 m (40 m at 5 m/s), at least 4 m longer than the radius."""
+    out = []
+    for v in speeds:
+        leg = 40 if v >= 5 else 20
+        radius = v * v / acceleration
+        out.append(('corner_%g_r%g' % (v, round(radius, 1)), *corner(v, radius, max(leg, math.ceil(radius) + 4)), 'time'))
+    return out
+
+
+SCENARIOS += corner_scenarios(*DEFAULT_CORNERS)
 SCENARIOS.append(('change_3_4_3', 3.0, 22, dict(TUNE_KEYS='[[4, 4.0, 2], [10, 3.0, 2]]'), 'time'))
 SCENARIOS.append(('stop_3', 3.0, 11, dict(TUNE_STOP='2'), 'stop'))
 # The acceptance test's stop (RunAcceptance.StartFromStandingRunThirtyMetresStopAndStand): from a
@@ -58,7 +77,7 @@ SCENARIOS.append(('stop_path_3', 3.0, 20, dict(TUNE_STANDING='1', TUNE_RAMP='1',
 def nudge(scenario, d):
     """The scenario at its speed + d (the start and the speed asked for), named NAME+d. A nudge
     that leaves the run range (2.5-5 m/s, which `athletics check` enforces) is taken the other
-    way. (A corner's nudge upwards can pass check's 1 m/s² limit: check rejects it, and it counts
+    way. (A corner's nudge upwards can pass check's 0.5 m/s² limit: check rejects it, and it counts
     as a fall at 0 s, the same in every configuration.)"""
     name, speed, seconds, env, kind = scenario
     if not 2.5 <= speed + d <= 5.0: d = -d
@@ -100,7 +119,13 @@ def main():
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--exe', default=os.path.join(tune.ROOT, 'build-run/bin/athletics'))
     ap.add_argument('--nudges', default='', help='comma-separated speed nudges, m/s: an ensemble per scenario')
+    ap.add_argument('--corner-acceleration', type=float, default=DEFAULT_CORNERS[0],
+                    help='m/s^2: the corners\' v^2/r (0.5: check\'s limit; their names give the radius)')
+    ap.add_argument('--corner-speeds', default=','.join('%g' % v for v in DEFAULT_CORNERS[1]), help='m/s: the corners\' speeds')
     a = ap.parse_args()
+    corners = (a.corner_acceleration, tuple(float(v) for v in a.corner_speeds.split(',')))
+    if corners != DEFAULT_CORNERS:
+        SCENARIOS[:] = [s for s in SCENARIOS if not s[0].startswith('corner_')] + corner_scenarios(*corners)
     text, stand_text = tune.apply_overrides(tune.read_yaml(a.yaml), a.set)
     chosen = [s for s in SCENARIOS if not a.only or s[0] in a.only.split(',')]
     if a.nudges:

@@ -20,7 +20,8 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_STANDING              start from a stand (start.speed 0) instead of already running
   TUNE_PATH                  run along a path, its points as JSON/YAML, e.g. "[[0, 0], [20, 0], [20, 30]]"
   TUNE_CORNER (6)            its corner radius, m (the lateral measure below is the distance off it; `athletics
-                             check`, which `sim` runs, rejects corners beyond 1 m/s^2: R >= v^2/1)
+                             check`, which `sim` runs, rejects corners beyond 0.5 m/s^2: R >= v^2/0.5,
+                             and paths above 4.5 m/s; TUNE_BEYOND_LIMITS loads them anyway)
   TUNE_LATERAL_WEIGHT (0)    score -= this x mean |vy| (with TUNE_PATH: mean distance off it) x time
   TUNE_KEYS                  more speed keys after the first, JSON [[time, speed, ramp], ...] (a speed change;
                              its trial has no speed error term)

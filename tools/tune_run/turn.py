@@ -7,7 +7,7 @@ the COM across the velocity, the distance off the path).
 usage: turn.py SPEED SECONDS [key=value ...] [stand.key=value ...] [--steps]
 The trial's files (shot, run.yaml, cache c.h5 or the failed run f.h5) stay in the printed directory.
 env: TUNE_PATH ([[0,0],[20,0],[20,30]]), TUNE_CORNER (6), RUNYAML, EXE; BASE_DELTA (0): start speed offset
-`athletics check` rejects the issue's turn (4^2/6 = 2.67 m/s^2 > kRunMaxLateralAcceleration, 1 m/s^2), so
+`athletics check` rejects the issue's turn (4^2/6 = 2.67 m/s^2 > kRunMaxLateralAcceleration, 0.5 m/s^2), so
 the trial's actor says beyond_limits: true (TUNE_BEYOND_LIMITS, tune.py; before round 17, rounds 8 and 15
 used a private build with that constant raised). The measure agrees with the acceptance test's, which
 uses the same key: 5.35 s, 0.46 m with round 17's constants (docs/running.md)."""

@@ -51,18 +51,20 @@ constexpr double kRunMaxSpeed = 5.0;             // m/s, fastest steady run
 constexpr double kRunDefaultSpeed = 3.0;         // m/s, desired speed until a key sets one (start.speed 0)
 // The sideways (centripetal) acceleration v^2/R a runner needs on a path corner of radius R at
 // speed v, and the most of it `athletics check` allows: a corner is checked against the fastest
-// speed the run requests, R >= v^2 / 1.0 (4 m/s: 16 m, 5 m/s: 25 m, 3 m/s: 9 m, 2.5 m/s: 6.25 m).
-// This is the run controller's measured capability, not a physical limit (docs/running.md,
-// round 6): 90° corners from a running start on [[0,0],[20,0],[20,40]], run 3 s beyond the
-// corner. In the corner itself the runner held at 4 m/s with R 12 m (1.33 m/s^2, 0.48 m worst
-// off the path) and R 15 m (1.07), and fell with R 10 m (1.6) and R 8 m (2.0, 1.9 s into the
-// corner); the turn of R 6 m at 4 m/s (2.67) fell 1.5 s after the corner's start. 1-2 s
-// after the corner, back on the straight, it also fell at 4 m/s with R 20 m (0.8) and at 3 m/s
-// with R 10 m (0.9) and R 8 m (1.12); at 3 m/s R 12, 15 and 20 m (0.75-0.45) held. Path
-// following itself is marginal (a running start on a straight path at 4 m/s fell at 9.6 s, and
-// corners at 0.5-1 m/s^2 fell 1-2 s after their end), so these late falls do not give one v^2/R;
-// 1.0 keeps out what the corner itself throws. Change it with new measurements.
-constexpr double kRunMaxLateralAcceleration = 1.0;  // m/s^2
+// speed the run requests, R >= v^2 / 0.5 (4 m/s: 32 m, 4.5 m/s: 40.5 m, 3 m/s: 18 m, 2.5 m/s:
+// 12.5 m). The run controller's measured capability, not a physical limit (docs/running.md,
+// round 19): 90° corners from a running start on [[0,0],[L,0],[L,2L]] run 3 s beyond the corner
+// (tools/tune_run/suite.py --corner-acceleration A), eight start speeds nudged by up to
+// ±0.15 m/s. At 0.5 m/s^2 they held 8/8 at 2.5, 3 and 4 m/s and 6/8 at 4.5 m/s; at 0.75 m/s^2 8/8
+// at 4 m/s and 4/8 at 3 m/s; at 1 m/s^2 (the limit of rounds 6-18) 3 of the 12 trials check
+// allowed. (Round 6 had measured 1.0 on single trials of an older gait.) Change it with new
+// measurements.
+constexpr double kRunMaxLateralAcceleration = 0.5;  // m/s^2
+// The fastest speed a run on a path may ask for (start.speed and every speed key). The runner
+// follows a path up to 4.5 m/s (a straight path from a running start, 20 s: 4/4 at 4.45-4.5 m/s,
+// within 0.67 m), but not at 5 m/s: 1 of 4 at 4.95-5 m/s held, 2.3-6.4 m off the line, and
+// 90° corners at 5 m/s fell at 0.5 m/s^2 too (0 of 4; docs/running.md, round 19).
+constexpr double kRunMaxPathSpeed = 4.5;  // m/s
 // Changes of speed `athletics check` allows (speed keys), the run controller's measured
 // capability (docs/running.md, round 7; 2 s ramps, ensembles of 5 runs from start speeds nudged
 // by up to 0.02 m/s): 3 -> 4 -> 3 m/s held 5/5 (16 s), 4 -> 3 5/5, 2.5 -> 3.5 5/5, 4 -> 4.5 5/5,
