@@ -7,7 +7,9 @@
 # - it does not stop: stopping from 4 m/s at a path end on the back straight (x 30) falls at
 #   start speeds 3.96 / 4.00 while braking (52.4 / 51.7 s), at 3.98 0.8 s after the stand takes
 #   over (round 18), and 4.02 falls on the back straight before it (docs/running.md, "Round 15"
-#   and "Round 18"; `tools/tune_run/track.py --stop-at 30 --seconds 65`);
+#   and "Round 18"; `tools/tune_run/track.py --stop-at 30 --seconds 65`). Slowing to 3 m/s at
+#   38 s first (round 19, `--slow 3@38`), 2 of 7 trials stop and stand: 3.96 m/s ending at x 30
+#   and 4.00 ending at x 35; the other five fall 1-2 s after the stand takes over;
 # - at 3.96 / 3.98 / 4.04 m/s the same shot runs its 50 s too, within 0.49 / 0.54 / 0.40 m of
 #   the lane line, but at 4.02 m/s it falls at 37.8 s (docs/running.md, "Round 18");
 # - the runner stays within 0.27 m of the lane line after the first 3 s;
