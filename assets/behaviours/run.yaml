@@ -192,6 +192,8 @@ by_speed:
   - speed: 2.5                 # the base set, as tuned for 2.5-3 m/s
   - speed: 3.0                 # the base set
   - speed: 4.0
+    thrust_energy_gain_deg: 30   # round 19 by hand: with thrust_vz_gain_deg 15, 3 -> 4 -> 3 m/s reaches 4 m/s at 4 of 4 nudges (0: 2 of 4; docs/running.md)
+    thrust_vz_gain_deg: 15
     speed_integral_steady: -0.111  # round 19: measured, as the base set's
     speed_integral_gain: 0.1       # round 18 by hand (CMA-ES: 0.170924): with placement_stance_max the speed swung +-0.5 m/s with a ~4 s period on track_run's curve, 3 of 5 starts fell
     speed_integral_limit: 0.163929

@@ -197,9 +197,9 @@ TEST(RunStart, KeepsItsSpeedThroughTheFirstSteps) {
 
 // A paced slow-down brakes as the runner slows: the speed integral's share rises at
 // descent_integral_rate (0.05 m/s) towards the steady share of the speed asked for now (round 19).
-// 4 -> 3 m/s (a key at 2 s, 1 s ramp): the mean forward speed over 6-7 s is 3.52 m/s. With the
-// rate off (0) the runner is still at 4.00 m/s there: the integral climbs the 0.1 m to the
-// 3 m/s share at 0.01 m/s.
+// 4 -> 3 m/s (a key at 2 s, 1 s ramp): the mean forward speed over 6-7 s is 3.36 m/s. With the
+// rate off (0) the runner is at 4.16 m/s there: the integral climbs the 0.1 m to the 3 m/s
+// share at 0.01 m/s.
 TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
   const Shot shot = run_testing::runShot("run_slow_down", 7.0,
                                          "    start: {position: [0, 0], heading: 0, speed: 4.0}\n"
