@@ -8,10 +8,12 @@
 #   start speeds 3.96 / 4.00 while braking (52.4 / 51.7 s), at 3.98 0.8 s after the stand takes
 #   over (round 18), and 4.02 falls on the back straight before it (docs/running.md, "Round 15"
 #   and "Round 18"; `tools/tune_run/track.py --stop-at 30 --seconds 65`). Slowing to 3 m/s at
-#   38 s first (round 19, `--slow 3@38`), 2 of 7 trials stop and stand: 3.96 m/s ending at x 30
-#   and 4.00 ending at x 35; the other five fall 1-2 s after the stand takes over;
-# - at 3.96 / 3.98 / 4.04 m/s the same shot runs its 50 s too, within 0.49 / 0.54 / 0.40 m of
-#   the lane line, but at 4.02 m/s it falls at 37.8 s (docs/running.md, "Round 18");
+#   38 s first (round 19, `--slow 3@38`, before its push-off feedback), 2 of 7 trials stop and
+#   stand: 3.96 m/s ending at x 30 and 4.00 ending at x 35; the other five fall 1-2 s after the
+#   stand takes over;
+# - started at 3.95-4.04 m/s (ten speeds, 0.01 apart) the same shot runs its 50 s at 7 of them,
+#   within 0.27-0.50 m of the lane line; at 3.96 / 4.02 / 4.04 m/s it falls at 30.3 / 13.3 /
+#   33.0 s (docs/running.md, "Round 19");
 # - the runner stays within 0.27 m of the lane line after the first 3 s;
 # - 1 200 frames: the default render takes about 50 minutes on two cores (BENCHMARKS.md, ~2.6 s
 #   a frame); `make -f Makefile.shots track_run-preview` or `athletics render --frames` for less.
