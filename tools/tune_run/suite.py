@@ -54,7 +54,7 @@ SCENARIOS.append(('stand_ramp_3', 3.0, 20, dict(TUNE_STANDING='1', TUNE_RAMP='1'
 DEFAULT_CORNERS = (0.5, (4.0, 3.0, 4.5))  # check's kRunMaxLateralAcceleration; kRunMaxPathSpeed
 
 
-def corner_scenarios(acceleration, speeds=(4.0, 3.0, 4.5)):
+def corner_scenarios(acceleration, speeds=DEFAULT_CORNERS[1]):
     """The corners at these speeds, each of radius v^2 / acceleration (0.5 m/s^2 and 4, 3, 4.5 m/s:
     check's limit, the default scenarios corner_4_r32, corner_3_r18, corner_4.5_r40.5), its legs
     20 m (40 m at 5 m/s), at least 4 m longer than the radius."""
