@@ -701,14 +701,14 @@ struct Loader {
     if (auto v = m.get("beyond_limits")) actor.beyondLimits = v->boolean();
     std::vector<Value> pathPoints;  // where each waypoint was written, to blame it
     if (auto v = m.get("path")) actor.path = readRunPath(*v, pathPoints);
+    std::vector<Value> keyValues;  // where each choreography key was written, to blame it
     if (auto choreography = m.get("choreography")) {
+      keyValues = choreography->items();
       const BehaviourSpec& behaviour = findBehaviour(actor.behaviour);
-      for (const Value& key : choreography->items()) actor.choreography.push_back(readKey(key, behaviour, actor));
-      if (runs) checkRunSpeedChanges(actor, choreography->items());
-      if (runs && actor.path) checkRunPathSpeeds(actor, choreography->items(), startSpeed);
-    } else if (runs && actor.path) {
-      checkRunPathSpeeds(actor, {}, startSpeed);
+      for (const Value& key : keyValues) actor.choreography.push_back(readKey(key, behaviour, actor));
+      if (runs) checkRunSpeedChanges(actor, keyValues);
     }
+    if (runs && actor.path) checkRunPathSpeeds(actor, keyValues, startSpeed);
     if (actor.path) checkRunPath(actor, pathPoints, startPosition, startHeading);
     return actor;
   }
@@ -770,7 +770,7 @@ struct Loader {
                  kBeyondLimitsHint);
     };
     if (startSpeed) check(*startSpeed, actor.startSpeed);
-    for (std::size_t i = 0; i < actor.choreography.size() && i < keys.size(); ++i) {
+    for (std::size_t i = 0; i < keys.size(); ++i) {
       const auto found = actor.choreography[i].numbers.find("speed");
       if (found != actor.choreography[i].numbers.end()) check(keys[i], found->second);
     }
