@@ -1,26 +1,26 @@
 # The man starts from a stand in lane 1 of a 400 m track, accelerates to 4 m/s along the last
 # 22 m of the home straight, runs the whole first curve (radius 37.1 m, 180 degrees, turning
-# left) and on down the back straight, followed by a tracking camera. Schema: shots/README.md;
+# left), slows down the back straight and stops at x 25 into a stand, followed by a tracking
+# camera. Schema: shots/README.md;
 # the runner and its limits: docs/running.md ("Round 13", "Round 14"); the track: docs/props.md.
 #
-# Issue 4 asks for more than this shot does yet, and it says so rather than pretend:
-# - it does not stop: stopping from 4 m/s at a path end on the back straight (x 30) falls at
-#   start speeds 3.96 / 4.00 while braking (52.4 / 51.7 s), at 3.98 0.8 s after the stand takes
-#   over (round 18), and 4.02 falls on the back straight before it (docs/running.md, "Round 15"
-#   and "Round 18"; `tools/tune_run/track.py --stop-at 30 --seconds 65`). Slowing to 3 m/s at
-#   38 s first (round 19, `--slow 3@38`, before its push-off feedback), 2 of 7 trials stop and
-#   stand: 3.96 m/s ending at x 30 and 4.00 ending at x 35; the other five fall 1-2 s after the
-#   stand takes over;
-# - started at 3.95-4.04 m/s (ten speeds, 0.01 apart) the same shot runs its 50 s at 7 of them,
-#   within 0.27-0.50 m of the lane line; at 3.96 / 4.02 / 4.04 m/s it falls at 30.3 / 13.3 /
-#   33.0 s (docs/running.md, "Round 19");
+# How robust it is, measured (docs/running.md, "Round 20"; `tools/tune_run/track.py`):
+# - the stop: from 4 m/s the runner first slows to 3 m/s (run.yaml stop_approach_speed), starting
+#   41 m before the path's end, and brakes into the stand from there. This trial stands from
+#   57.2 s to the end, 3.9 m past the last point (the jump stop's landing carries it on). The
+#   stop is the runner's weakest part: the same shot ending at x 20 / 30 / 35 / 40 instead of 25
+#   still moves at 0.40 m/s / falls / falls / falls after the stand takes over, and the suite's
+#   nudged stops from 3 m/s stand in 2 of 16;
+# - started at 3.95-4.04 m/s (ten speeds, 0.01 apart) the shot's run without the stop holds its
+#   50 s at 7 of them, within 0.27-0.50 m of the lane line; at 3.96 / 4.02 / 4.04 m/s it falls at
+#   30.3 / 13.3 / 33.0 s (docs/running.md, "Round 19");
 # - the runner stays within 0.27 m of the lane line after the first 3 s;
-# - 1 200 frames: the default render takes about 50 minutes on two cores (BENCHMARKS.md, ~2.6 s
-#   a frame); `make -f Makefile.shots track_run-preview` or `athletics render --frames` for less.
+# - 1 488 frames: the default render takes about an hour on two cores (BENCHMARKS.md, ~2.6 s a
+#   frame); `make -f Makefile.shots track_run-preview` or `athletics render --frames` for less.
 # World frame: Z up, ground z = 0, metres, seconds; angles in degrees.
 
 shot: track_run
-frames: [1, 1200]            # 50 s at 24 fps
+frames: [1, 1488]            # 62 s at 24 fps: the stand from 57.2 s, and 4.8 s of it
 fps: 24
 
 environment:
@@ -43,9 +43,9 @@ actors:
       speed: 0               # from a standing pose: leans, steps off, accelerates (run.yaml start_*)
     allow_fall: false
     path:                    # lane 1: the straight, the curve about (84.39, 36.5), the back straight
-      points: [[62, -0.6], [121.49, -0.6], [121.49, 73.6], [0, 73.6]]
+      points: [[62, -0.6], [121.49, -0.6], [121.49, 73.6], [25, 73.6]]
       corner_radius: 37.1    # m: the kerb's 36.5 m + 0.6 m (both corners: one half circle)
-      stop_at_end: false     # the shot ends running, 36 m before the end of the back straight
+      stop_at_end: true      # 59.4 m down the back straight
     choreography:
       - {time: 0.0, speed: 4.0, ramp: 0}
 

@@ -120,6 +120,8 @@ run:
   trunk_kp_scale: 1.0
   # Stop (a stop key, or the end of a path with stop_at_end): slow down, then hand over to stand
   stop_deceleration: 1         # m/s^2, the desired speed ramps down to 0 at this rate
+  stop_approach_speed: 3.0     # m/s: a stop from faster than this + 0.2 first slows to it, paced (its steps were tuned from 3; 0: off)
+  stop_approach_deceleration: 0.1  # m/s^2: that slow-down's rate as measured (4 -> 3 m/s in ~10 s): a path's end starts it this far ahead
   stop_speed_gain: 0.04205         # s: equation 2's k while stopping (each step brakes harder)
   stop_final_speed: 0.71063          # m/s: a slower touchdown is the last step (no push-off; the other foot comes down beside it)
   stop_handover_speed: 0.46978       # m/s: both feet loaded and the COM this slow -> the stand behaviour takes over

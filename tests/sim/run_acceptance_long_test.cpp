@@ -142,26 +142,35 @@ TEST(RunAcceptance, StartFromStandingRunThirtyMetresStopAndStand) {
 
 // The default shot `track_run` (issue 4 §3): from a stand down the home straight at 4 m/s and
 // round the whole 37.1 m curve onto the back straight, without a fall, within 0.5 m of the lane
-// line once running. (The issue's stop at the end is not in the shot yet: shots/track_run.yaml.)
-TEST(RunAcceptance, DefaultShotTrackRunRunsTheCurve) {
+// line once running; then it stops at the path's end (a slow-down to 3 m/s first, round 20) and
+// stands balanced for the last 3 s (as StartFromStandingRunThirtyMetresStopAndStand).
+TEST(RunAcceptance, DefaultShotTrackRunRunsTheCurveAndStops) {
   const Shot shot = loadShot(std::string(ATHLETICS_SOURCE_DIR) + "/shots/track_run.yaml", ATHLETICS_SOURCE_DIR);
   bool fell = false;
   const SimRecording run = runOrReport(shot, fell);
   ASSERT_FALSE(run.time.empty());
   const ActorTrack& man = run.actors.at(0);
   const GroundPath path(shot.actors.at(0).path->waypoints);
-  double worst = 0, s = 0;
+  const auto stand = std::find(man.stateNames.begin(), man.stateNames.end(), "stand");
+  double worst = 0, s = 0, fastestStanding = 0;
+  bool standing = stand != man.stateNames.end();
   for (std::size_t i = 0; i < run.time.size(); ++i) {
     const double* com = &man.com[3 * i];
     const GroundPath::Projection here = path.project({com[0], com[1]}, s);
     s = here.s;
     if (run.time[i] > 3.0) worst = std::max(worst, std::abs(here.lateralError));  // after the standing start's first steps
+    if (run.time[i] < run.time.back() - 3.0) continue;  // the last 3 s: the stand, the COM nearly still
+    standing = standing && man.stateNames[man.state[i]] == "stand";
+    fastestStanding = std::max(fastestStanding, std::hypot(man.comVelocity[3 * i], man.comVelocity[3 * i + 1]));
   }
-  std::printf("[ track    ] %.1f m along the path, worst lateral error %.2f m (%s)\n", s, worst, fell ? "fell" : "no fall");
+  std::printf("[ track    ] %.1f m along the path, worst lateral error %.2f m (%s); last 3 s %s, fastest %.2f m/s\n", s,
+              worst, fell ? "fell" : "no fall", standing ? "standing" : "not standing", fastestStanding);
   EXPECT_FALSE(fell);
   const double curveEnd = 22.4 + M_PI * 37.1 + 2.0;  // the home straight's 22.4 m, the half circle, 2 m more
   EXPECT_GT(s, curveEnd);
   EXPECT_LT(worst, 0.5);
+  EXPECT_TRUE(standing);
+  EXPECT_LT(fastestStanding, 0.1);
 }
 
 // From a standing pose into a run at 3 and at 4 m/s along a straight path: 20 s without a fall,

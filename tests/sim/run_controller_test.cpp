@@ -195,28 +195,54 @@ TEST(RunStart, KeepsItsSpeedThroughTheFirstSteps) {
   EXPECT_GT(slowest, 3.4);
 }
 
+// 7 s from a running start at 4 m/s with one more choreography key (YAML, indented as a key of
+// the list): the recording and the mean forward speed over its last second, 6-7 s.
+struct FromFourMetresPerSecond {
+  SimRecording recording;
+  double meanOverLastSecond = 0;
+};
+FromFourMetresPerSecond runFromFourMetresPerSecond(const std::string& name, const std::string& secondKey) {
+  const Shot shot = run_testing::runShot(name, 7.0,
+                                         "    start: {position: [0, 0], heading: 0, speed: 4.0}\n"
+                                         "    choreography:\n"
+                                         "      - {time: 0, speed: 4.0, heading: 0, ramp: 0}\n" + secondKey);
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  FromFourMetresPerSecond run{runSimulation(shot, config)};  // a fall throws
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < run.recording.time.size(); ++i)
+    if (run.recording.time[i] >= 6.0) sum += run.recording.actors.at(0).comVelocity[3 * i], ++n;
+  EXPECT_GT(n, 0);
+  run.meanOverLastSecond = n ? sum / n : 0.0;
+  return run;
+}
+
 // A paced slow-down brakes as the runner slows: the speed integral's share rises at
 // descent_integral_rate (0.05 m/s) towards the steady share of the speed asked for now (round 19).
 // 4 -> 3 m/s (a key at 2 s, 1 s ramp): the mean forward speed over 6-7 s is 3.36 m/s. With the
 // rate off (0) the runner is at 4.16 m/s there: the integral climbs the 0.1 m to the 3 m/s
 // share at 0.01 m/s.
 TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
-  const Shot shot = run_testing::runShot("run_slow_down", 7.0,
-                                         "    start: {position: [0, 0], heading: 0, speed: 4.0}\n"
-                                         "    choreography:\n"
-                                         "      - {time: 0, speed: 4.0, heading: 0, ramp: 0}\n"
-                                         "      - {time: 2, speed: 3.0, ramp: 1}\n");
-  SimConfig config;
-  config.projectRoot = ATHLETICS_SOURCE_DIR;
-  const SimRecording recording = runSimulation(shot, config);  // a fall throws
-  double sum = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < recording.time.size(); ++i)
-    if (recording.time[i] >= 6.0) sum += recording.actors.at(0).comVelocity[3 * i], ++n;
-  ASSERT_GT(n, 0);
-  std::printf("[ slow     ] 4 -> 3 m/s: mean %.3f m/s over 6-7 s\n", sum / n);
-  EXPECT_LT(sum / n, 3.7);
-  EXPECT_GT(sum / n, 2.9);  // slowing, not falling back below the speed asked for
+  const double mean = runFromFourMetresPerSecond("run_slow_down", "      - {time: 2, speed: 3.0, ramp: 1}\n").meanOverLastSecond;
+  std::printf("[ slow     ] 4 -> 3 m/s: mean %.3f m/s over 6-7 s\n", mean);
+  EXPECT_LT(mean, 3.7);
+  EXPECT_GT(mean, 2.9);  // slowing, not falling back below the speed asked for
+}
+
+// A stop from faster than stop_approach_speed (3 m/s) + 0.2 first slows to it, paced like a
+// shot's own slow-down, and brakes into the stand only from there: the stop's steps were tuned
+// from 3 m/s, and from 4 m/s they fell while braking (docs/running.md, round 20). A stop key at
+// 1 s at 4 m/s: over 6-7 s the runner still runs (3 flights) at 3.30 m/s. With the approach off
+// (stop_approach_speed 0) the stop brakes at once: 1.42 m/s there.
+TEST(RunStop, FromFourMetresPerSecondFirstSlowsToTheApproachSpeed) {
+  const FromFourMetresPerSecond run = runFromFourMetresPerSecond("run_stop_approach", "      - {time: 1, stop: true}\n");
+  int flights = 0;
+  for (const StateEvent& e : run.recording.actors.at(0).events) flights += e.time >= 6.0 && e.to == "flight";
+  std::printf("[ approach ] stop key at 1 s from 4 m/s: mean %.3f m/s over 6-7 s, %d flights\n", run.meanOverLastSecond, flights);
+  EXPECT_LT(run.meanOverLastSecond, 3.7);  // slowing towards the approach speed
+  EXPECT_GT(run.meanOverLastSecond, 2.8);  // but not braking into the stop yet
+  EXPECT_GE(flights, 2);                   // running, not stopped
 }
 
 // The standing start (start.speed 0): the stand behaviour leans the body forward ('start'),

@@ -1,25 +1,27 @@
 #!/usr/bin/env python3
 """Trials of the default shot `track_run` (shots/track_run.yaml) with run.yaml constants
 overridden, at nudged speeds, optionally ending in a stop: how docs/running.md measures the
-track (rounds 13-15). Each trial is the shot itself, with three changes: no props (the track
+track (rounds 13-20). Each trial is the shot itself, with three changes: no props (the track
 mesh is only rendered, and loading it costs time), the speed asked for, and what the options
-below change; it runs in a private project root (tune.make_root) and leaves its files in the
-printed directory.
+below change. Without --stop-at the trial does not stop: its path runs on to x 0, as rounds
+13-19 measured the run. It runs in a private project root (tune.make_root) and leaves its
+files in the printed directory.
 
 Per trial it prints how long it ran without a fall, where the centre of mass ended, the worst
 distance from the lane line after 3 s (the acceptance test's measure,
-RunAcceptance.DefaultShotTrackRunRunsTheCurve) and that distance's worst per 5 s; with --stop-at,
+RunAcceptance.DefaultShotTrackRunRunsTheCurveAndStops) and that distance's worst per 5 s; with --stop-at,
 also when the stand behaviour took over and the fastest COM speed over the last 3 s.
 
 usage: track.py [--speeds 3.96,3.98,4.00,4.02,4.04] [--jobs 2] [--seconds 50]
                 [--stop-at X] [--slow SPEED@TIME] [key=value ...]
   --stop-at X     the path ends at x = X m on the back straight (y 73.6) with stop_at_end: true
+                  (the shot's own: 25, since round 20)
   --slow V@T      a speed key to V m/s at T s (2 s ramp), e.g. 3@40
   key=value       run.yaml constants (vSPEED:KEY for a by_speed entry's, as in tune.py), or
                   stand.yaml's as stand.KEY
 env: RUNYAML (assets/behaviours/run.yaml), EXE (build-run/bin/athletics)
 """
-import argparse, csv, io, math, os, subprocess, sys, tempfile
+import argparse, csv, io, math, os, re, subprocess, sys, tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -41,13 +43,14 @@ def shot_text(speed, seconds, stop_at, slow):
         nonlocal text
         if old not in text: sys.exit('track.py: shots/track_run.yaml no longer has %r' % old)
         text = text.replace(old, new)
-    replace('frames: [1, 1200]', 'frames: [1, %d]' % round(seconds * 24))
+    text = re.sub(r'frames: \[1, \d+\]', 'frames: [1, %d]' % round(seconds * 24), text, count=1)
     key = '      - {time: 0.0, speed: %g, ramp: 0}' % speed
     if slow: key += '\n      - {time: %g, speed: %g, ramp: 2}' % (slow[1], slow[0])
     replace('      - {time: 0.0, speed: 4.0, ramp: 0}', key)
-    if stop_at is not None:
-        replace('[121.49, 73.6], [0, 73.6]]', '[121.49, 73.6], [%g, 73.6]]' % stop_at)
-        replace('stop_at_end: false', 'stop_at_end: true')
+    # The shot stops at x 25 (round 20); without --stop-at the trial runs on down the whole back
+    # straight without a stop, as rounds 13-19 measured the run.
+    replace('[121.49, 73.6], [25, 73.6]]', '[121.49, 73.6], [%g, 73.6]]' % (stop_at if stop_at is not None else 0))
+    if stop_at is None: replace('stop_at_end: true', 'stop_at_end: false')
     return text
 
 

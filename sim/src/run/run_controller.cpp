@@ -17,6 +17,9 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180;
 constexpr double kGravity = 9.80665;
+// m/s: a stop from at most this much above stop_approach_speed brakes at once (the suite's and
+// the acceptance stops at 2.85-3.15 m/s, which the stop was tuned on, stay as they were).
+constexpr double kStopApproachMargin = 0.2;
 
 Vec3 attitude(const Rotation& R_HB) { return bodyAttitude(R_HB); }
 
@@ -117,6 +120,8 @@ const std::vector<RunField>& runFields() {
     {"set_point_bandwidth", &RunParameters::setPointBandwidth, false},
     {"gain_blend_time", &RunParameters::gainBlendTime, false},
     {"stop_deceleration", &RunParameters::stopDeceleration, false},
+    {"stop_approach_speed", &RunParameters::stopApproachSpeed, false},
+    {"stop_approach_deceleration", &RunParameters::stopApproachDeceleration, false},
     {"stop_handover_speed", &RunParameters::stopHandoverSpeed, false},
     {"stop_speed_gain", &RunParameters::stopSpeedGain, false},
     {"stop_final_speed", &RunParameters::stopFinalSpeed, false},
@@ -410,6 +415,9 @@ double RunController::choreographySpeed(double t) const {
     if (v == key.numbers.end() || key.time > t) continue;
     speed = SmoothTransition{key.time, key.ramp, speed, v->second}.value(t);
   }
+  // A stop's slow-down (checkStop) is a key of its own: from its start the speed asked for is
+  // the approach speed, and governSpeed() paces the change as any other.
+  if (approachStart_ >= 0 && t >= approachStart_) speed = std::min(speed, schedule_.base.stopApproachSpeed);
   return speed;
 }
 
@@ -452,11 +460,28 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
     bool cue = false;
     for (const ChoreographyKey& key : actor_.actor->choreography)
       if (key.numbers.count("stop") && key.time <= t) cue = true;
+    // From faster than the approach speed a stop first slows to it: a stop key starts that
+    // slow-down, and the stop itself follows once it is done (the paced change has come within
+    // its 0.05 m/s, or has taken twice as long as the deceleration it measures).
+    const double approachSpeed = schedule_.base.stopApproachSpeed;
+    const double approachDeceleration = schedule_.base.stopApproachDeceleration;
+    const auto stopDistance = [&](double v) { return v * v / (2 * p_.stopDeceleration) + 0.5 * v; };
+    const bool tooFast = approachSpeed > 0 && choreographySpeed(t) > approachSpeed + kStopApproachMargin;
+    if (cue && approachStart_ < 0 && tooFast) approachStart_ = t;
+    if (approachStart_ >= 0 && cue) {
+      const double expected = (choreographySpeed(approachStart_ - 1e-9) - approachSpeed) / approachDeceleration;
+      const double since = t - approachStart_;
+      cue = (since > 0.1 && !pacing_) || since > 2 * expected;
+    }
     // The end of the path: start slowing where the ramp down brings the runner to rest at the
-    // last point (plus half a second of running in hand for the last steps).
+    // last point (plus half a second of running in hand for the last steps), and from faster
+    // than the approach speed, slow to it first, far enough ahead to be done by then.
     if (path_ && actor_.actor->path->stopAtEnd) {
-      const double v = desiredSpeed(t);
-      if (path_->length() - pathS_ <= v * v / (2 * p_.stopDeceleration) + 0.5 * v) cue = true;
+      const double v = desiredSpeed(t), remaining = path_->length() - pathS_;
+      if (remaining <= stopDistance(v)) cue = true;
+      else if (approachStart_ < 0 && tooFast &&
+               remaining <= stopDistance(approachSpeed) + (v * v - approachSpeed * approachSpeed) / (2 * approachDeceleration))
+        approachStart_ = t;
     }
     if (cue) {
       stopFromSpeed_ = desiredSpeed(t);

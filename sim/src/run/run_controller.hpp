@@ -105,6 +105,11 @@ struct RunParameters {
   // Stop (a `stop` key, or the end of a path with stop_at_end): slow down, then hand over to
   // the stand behaviour.
   double stopDeceleration = 2.0;     // m/s², the desired speed's ramp down to 0
+  // A stop from faster than stopApproachSpeed + kStopApproachMargin first slows to it, paced as
+  // a shot's own slow-down; the stop's braking steps were tuned from 3 m/s, and from 4 m/s they
+  // fell while braking (docs/running.md, round 20).
+  double stopApproachSpeed = 0;         // m/s (0: off, a stop brakes from any speed)
+  double stopApproachDeceleration = 0.1;  // m/s², what that slow-down measures: at a path's end it starts this far ahead
   double stopSpeedGain = 0.15;       // s: equation 2's k while stopping (each step brakes harder)
   double stopFinalSpeed = 1.6;       // m/s: a touchdown slower than this is the last step (no push-off; the other foot comes down beside it)
   double stopHandoverSpeed = 1.0;    // m/s: with both feet loaded and the COM this slow, the stand controller takes over
@@ -283,8 +288,8 @@ class RunController : public ActorController {
   double comLiftoffHeight_ = -1;      // m, COM height at the last liftoff (< 0: not yet)
   StandController stand_;             // takes over at the end of a stop
   bool standingStart_ = false;        // start.speed 0: the set phase (kStart) comes first
-  double firstStepTime_ = -1;
-  bool swingLifted_ = false;          // a walking step's idle foot has left the ground         // s, the standing start's first push-off (< 0: not yet)
+  double firstStepTime_ = -1;         // s, the standing start's first push-off (< 0: not yet)
+  bool swingLifted_ = false;          // a walking step's idle foot has left the ground
   bool stopping_ = false;
   bool closingStep_ = false;          // the stop's last step: the idle foot comes down beside the stance foot
   bool jumpStopArmed_ = false;        // the last stance before the jump stop (jump_stop_arm_speed)
@@ -292,6 +297,7 @@ class RunController : public ActorController {
   double firstFootDown_ = -1;         // s, the jump stop's first foot on the ground (< 0: not yet)
   bool finalStep_ = false;            // the stop walks: no push-off, each idle foot comes down ahead (capturePlacement)
   double stopStart_ = 0, stopFromSpeed_ = 0;  // s, m/s
+  double approachStart_ = -1;         // s, a stop's slow-down to stop_approach_speed began (< 0: none)
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)
   std::optional<GroundPath> path_;   // the shot's path, if any
   double pathS_ = 0;                  // m, arc length of the runner's projection on it
