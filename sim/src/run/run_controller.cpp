@@ -467,9 +467,13 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
     const double approachDeceleration = schedule_.base.stopApproachDeceleration;
     const auto stopDistance = [&](double v) { return v * v / (2 * p_.stopDeceleration) + 0.5 * v; };
     const bool tooFast = approachSpeed > 0 && choreographySpeed(t) > approachSpeed + kStopApproachMargin;
-    if (cue && approachStart_ < 0 && tooFast) approachStart_ = t;
+    const auto startApproach = [&] {
+      approachFromSpeed_ = choreographySpeed(t);  // (before approachStart_ caps it)
+      approachStart_ = t;
+    };
+    if (cue && approachStart_ < 0 && tooFast) startApproach();
     if (approachStart_ >= 0 && cue) {
-      const double expected = (choreographySpeed(approachStart_ - 1e-9) - approachSpeed) / approachDeceleration;
+      const double expected = (approachFromSpeed_ - approachSpeed) / approachDeceleration;
       const double since = t - approachStart_;
       cue = (since > 0.1 && !pacing_) || since > 2 * expected;
     }
@@ -481,7 +485,7 @@ void RunController::checkStop(const SimTK::State& state, const CenterOfMass& com
       if (remaining <= stopDistance(v)) cue = true;
       else if (approachStart_ < 0 && tooFast &&
                remaining <= stopDistance(approachSpeed) + (v * v - approachSpeed * approachSpeed) / (2 * approachDeceleration))
-        approachStart_ = t;
+        startApproach();
     }
     if (cue) {
       stopFromSpeed_ = desiredSpeed(t);

@@ -298,6 +298,7 @@ class RunController : public ActorController {
   bool finalStep_ = false;            // the stop walks: no push-off, each idle foot comes down ahead (capturePlacement)
   double stopStart_ = 0, stopFromSpeed_ = 0;  // s, m/s
   double approachStart_ = -1;         // s, a stop's slow-down to stop_approach_speed began (< 0: none)
+  double approachFromSpeed_ = 0;      // m/s, the shot's speed then
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)
   std::optional<GroundPath> path_;   // the shot's path, if any
   double pathS_ = 0;                  // m, arc length of the runner's projection on it

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Stops from a running start at several speeds: how docs/running.md (round 20) measured the
+stop's approach (run.yaml stop_approach_speed). Each trial: a running start at SPEED along a
+straight path of --length m with stop_at_end: true, --seconds long, on the track's ground (as
+shots/track_run.yaml), in a private project root (tune.make_root) whose files stay in the
+printed directory.
+
+Per trial it prints whether the runner stands (the stand behaviour took over and the COM is
+slower than 0.1 m/s over the last 3 s), keeps moving, or falls, when, and when the stand took
+over ("-": never; a fall without it is a fall while running or braking).
+
+usage: stop_speeds.py SPEED... [--length 100] [--seconds 40] [--jobs 2] [key=value ...]
+  key=value  run.yaml constants (vSPEED:KEY for a by_speed entry's), or stand.yaml's as stand.KEY
+env: RUNYAML (assets/behaviours/run.yaml), EXE (build-run/bin/athletics)
+"""
+import argparse, csv, io, math, os, subprocess, sys, tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import tune
+
+SHOT = """shot: stop_speeds
+frames: [1, {frames}]
+fps: 24
+environment:
+  ground: {{stiffness: 1.0e6, dissipation: 1.0, static_friction: 0.9, dynamic_friction: 0.8, viscous_friction: 0.0}}
+actors:
+  - name: man
+    model: man
+    behaviour: run
+    start: {{position: [0, 0], heading: 0, speed: {speed}}}
+    allow_fall: false
+    path: {{points: [[0, 0], [{length}, 0]], stop_at_end: true}}
+    choreography:
+      - {{time: 0, speed: {speed}, ramp: 0}}
+sim:
+  sample_rate: 240
+  accuracy: 1.0e-3
+"""
+
+
+def trial(exe, run_text, stand_text, speed, a):
+    tmp = tempfile.mkdtemp(prefix='stop_speeds_')
+    root = tune.make_root(tmp, run_text, stand_text)
+    shot = os.path.join(tmp, 'shot.yaml')
+    open(shot, 'w').write(SHOT.format(frames=round(24 * a.seconds), speed=speed, length=a.length))
+    sim = subprocess.run([exe, 'sim', shot, '-o', os.path.join(tmp, 'c.h5'), '--force', '--quiet', '--root', root,
+                          '--failed', os.path.join(tmp, 'f.h5')], capture_output=True, text=True)
+    cache = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
+    if not os.path.exists(cache):
+        return '%g m/s: no cache (%s)' % (speed, sim.stderr.strip().split('\n')[-1])
+    events = subprocess.run([exe, 'inspect', cache, '--events'], capture_output=True, text=True).stdout.split('\n')
+    stand = [l.split()[0] for l in events if '→ stand' in l]
+    out = subprocess.run([exe, 'inspect', cache, '--csv', 'actors/man/com_velocity'], capture_output=True, text=True, check=True).stdout
+    rows = [[float(x) for x in r] for r in list(csv.reader(io.StringIO(out)))[1:]]
+    end = rows[-1][0]
+    fastest = max(math.hypot(r[1], r[2]) for r in rows if r[0] >= end - 3)
+    outcome = 'falls' if sim.returncode else 'stands' if stand and fastest < 0.1 else 'moving'
+    return '%g m/s: %s at %.2f s, stand from %s s, last 3 s fastest %.2f m/s  %s' % (
+        speed, outcome, end, stand[0] if stand else '-', fastest, tmp)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('speeds', nargs='+', help='SPEED... then key=value overrides')
+    ap.add_argument('--length', type=float, default=100.0)
+    ap.add_argument('--seconds', type=float, default=40.0)
+    ap.add_argument('--jobs', type=int, default=2)
+    a = ap.parse_args()
+    speeds = [float(s) for s in a.speeds if '=' not in s]
+    overrides = [s for s in a.speeds if '=' in s]
+    run_text, stand_text = tune.apply_overrides(tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))),
+                                                overrides)
+    exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
+    print('stops at the end of a %g m straight path, %s' % (a.length, ' '.join(overrides) or 'run.yaml'), flush=True)
+    with ThreadPoolExecutor(a.jobs) as pool:
+        for line in pool.map(lambda v: trial(exe, run_text, stand_text, v, a), speeds):
+            print(line, flush=True)
+
+
+if __name__ == '__main__':
+    main()
