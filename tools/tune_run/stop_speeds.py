@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Stops from a running start at several speeds: how docs/running.md (round 20) measured the
 stop's approach (run.yaml stop_approach_speed). Each trial: a running start at SPEED along a
-straight path of --length m with stop_at_end: true, --seconds long, on the track's ground (as
-shots/track_run.yaml), in a private project root (tune.make_root) whose files stay in the
-printed directory.
+straight path of --length m with stop_at_end: true, --seconds long (tune.py's trial shot, on
+the track's ground as shots/track_run.yaml), in a private project root (tune.make_root) whose
+files stay in the printed directory.
 
 Per trial it prints whether the runner stands (the stand behaviour took over and the COM is
 slower than 0.1 m/s over the last 3 s), keeps moving, or falls, when, and when the stand took
@@ -20,31 +20,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import tune
 
-SHOT = """shot: stop_speeds
-frames: [1, {frames}]
-fps: 24
-environment:
-  ground: {{stiffness: 1.0e6, dissipation: 1.0, static_friction: 0.9, dynamic_friction: 0.8, viscous_friction: 0.0}}
-actors:
-  - name: man
-    model: man
-    behaviour: run
-    start: {{position: [0, 0], heading: 0, speed: {speed}}}
-    allow_fall: false
-    path: {{points: [[0, 0], [{length}, 0]], stop_at_end: true}}
-    choreography:
-      - {{time: 0, speed: {speed}, ramp: 0}}
-sim:
-  sample_rate: 240
-  accuracy: 1.0e-3
-"""
-
-
 def trial(exe, run_text, stand_text, speed, a):
     tmp = tempfile.mkdtemp(prefix='stop_speeds_')
     root = tune.make_root(tmp, run_text, stand_text)
     shot = os.path.join(tmp, 'shot.yaml')
-    open(shot, 'w').write(SHOT.format(frames=round(24 * a.seconds), speed=speed, length=a.length))
+    open(shot, 'w').write(tune.shot_text(speed, a.seconds))
     sim = subprocess.run([exe, 'sim', shot, '-o', os.path.join(tmp, 'c.h5'), '--force', '--quiet', '--root', root,
                           '--failed', os.path.join(tmp, 'f.h5')], capture_output=True, text=True)
     cache = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
@@ -73,6 +53,7 @@ def main():
     run_text, stand_text = tune.apply_overrides(tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))),
                                                 overrides)
     exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
+    os.environ.update(TUNE_PATH='[[0, 0], [%g, 0]]' % a.length, TUNE_STOP_AT_END='1')  # tune.py's shot, on the track's ground
     print('stops at the end of a %g m straight path, %s' % (a.length, ' '.join(overrides) or 'run.yaml'), flush=True)
     with ThreadPoolExecutor(a.jobs) as pool:
         for line in pool.map(lambda v: trial(exe, run_text, stand_text, v, a), speeds):

@@ -188,9 +188,8 @@ def stop_trial():
     """Whether the trial ends in a stop (a cue, or the path's end): it is then scored as a stop."""
     return bool(os.environ.get('TUNE_STOP') or os.environ.get('TUNE_STOP_AT_END'))
 
-def trial(exe, tmp, text, speed, seconds, stand_text=None):
-    root = make_root(tmp, text, stand_text)
-    shot = os.path.join(tmp, 'shot.yaml')
+def shot_text(speed, seconds):
+    """The trial's shot: SHOT at this speed and length, with the TUNE_* settings above."""
     text_shot = SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed)
     if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
@@ -209,8 +208,12 @@ def trial(exe, tmp, text, speed, seconds, stand_text=None):
         assert '    allow_fall: false\n' in text_shot, 'SHOT lost the actor line beyond_limits goes after'
         text_shot = text_shot.replace('    allow_fall: false\n', '    allow_fall: false\n    beyond_limits: true\n', 1)
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
-    text_shot = text_shot.replace('GROUND_DISSIPATION', os.environ.get('TUNE_GROUND_DISSIPATION', '1.0'))
-    open(shot, 'w').write(text_shot)
+    return text_shot.replace('GROUND_DISSIPATION', os.environ.get('TUNE_GROUND_DISSIPATION', '1.0'))
+
+def trial(exe, tmp, text, speed, seconds, stand_text=None):
+    root = make_root(tmp, text, stand_text)
+    shot = os.path.join(tmp, 'shot.yaml')
+    open(shot, 'w').write(shot_text(speed, seconds))
     cache, failed = os.path.join(tmp, 'c.h5'), os.path.join(tmp, 'f.h5')
     for f in (cache, failed):
         if os.path.exists(f): os.remove(f)
