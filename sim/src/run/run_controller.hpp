@@ -109,7 +109,7 @@ struct RunParameters {
   // a shot's own slow-down; the stop's braking steps were tuned from 3 m/s, and from 4 m/s they
   // fell while braking (docs/running.md, round 20).
   double stopApproachSpeed = 0;         // m/s (0: off, a stop brakes from any speed)
-  double stopApproachDeceleration = 0.1;  // m/s², what that slow-down measures: at a path's end it starts this far ahead
+  double stopApproachDeceleration = 0.1;  // m/s², that slow-down's measured rate: a path's end starts it (v² − approach²)/(2 × this) before the stop
   double stopSpeedGain = 0.15;       // s: equation 2's k while stopping (each step brakes harder)
   double stopFinalSpeed = 1.6;       // m/s: a touchdown slower than this is the last step (no push-off; the other foot comes down beside it)
   double stopHandoverSpeed = 1.0;    // m/s: with both feet loaded and the COM this slow, the stand controller takes over
