@@ -37,8 +37,8 @@ SimRecording runOrReport(const Shot& shot, bool& fell) {
 // A 90° turn of radius 6 m at 4 m/s: no fall, lateral path error below 0.3 m.
 TEST(RunAcceptance, NinetyDegreeTurnOfRadiusSixAtFourMetresPerSecond) {
   // athletics check rejects this turn: 4²/6 = 2.67 m/s² is beyond kRunMaxLateralAcceleration
-  // (1 m/s²), which is the run controller's measured capability (docs/running.md, round 6), not
-  // the issue's goal. This test measures the controller beyond that limit, as the issue asks:
+  // (0.5 m/s²), which is the run controller's measured capability (docs/running.md, round 19),
+  // not the issue's goal. This test measures the controller beyond that limit, as the issue asks:
   // the actor says beyond_limits: true (the arc fits: it needs 6 m of each segment).
   const Shot shot = run_testing::runShot("turn_6m", 10.0,
                                          "    start: {speed: 4.0}\n"

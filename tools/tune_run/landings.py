@@ -11,9 +11,11 @@ end (a cache from `athletics sim --failed` ended in a fall; a complete cache did
 
 usage: landings.py CACHE.h5... [--by-speed] [--exe ATHLETICS] [--actor man]
 """
-import argparse, collections, csv, io, math, os, subprocess
+import argparse, collections, csv, io, math, os, subprocess, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import tune
 
 
 def pitch_yaw(w, x, y, z):
@@ -21,10 +23,8 @@ def pitch_yaw(w, x, y, z):
 
 
 def landing(exe, cache, actor):
-    events = subprocess.run([exe, 'inspect', cache, '--events'], capture_output=True, text=True).stdout.split('\n')
-    stand = [float(l.split()[0]) for l in events if '→ stand' in l]
-    if not stand: return None
-    t0 = stand[0]
+    t0 = tune.stand_time(exe, cache)
+    if t0 is None: return None
     channels = ['com', 'com_velocity', 'bodies/foot_l/position', 'bodies/foot_r/position', 'bodies/pelvis/orientation']
     out = subprocess.run([exe, 'inspect', cache, '--csv'] + ['actors/%s/%s' % (actor, c) for c in channels] +
                          ['--from', str(t0 - 0.3), '--to', str(t0 + 1.5)], capture_output=True, text=True, check=True).stdout

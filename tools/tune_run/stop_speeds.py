@@ -25,20 +25,17 @@ def trial(exe, run_text, stand_text, speed, a):
     root = tune.make_root(tmp, run_text, stand_text)
     shot = os.path.join(tmp, 'shot.yaml')
     open(shot, 'w').write(tune.shot_text(speed, a.seconds))
-    sim = subprocess.run([exe, 'sim', shot, '-o', os.path.join(tmp, 'c.h5'), '--force', '--quiet', '--root', root,
-                          '--failed', os.path.join(tmp, 'f.h5')], capture_output=True, text=True)
-    cache = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
-    if not os.path.exists(cache):
+    sim, cache = tune.simulate(exe, tmp, root, shot)
+    if cache is None:
         return '%g m/s: no cache (%s)' % (speed, sim.stderr.strip().split('\n')[-1])
-    events = subprocess.run([exe, 'inspect', cache, '--events'], capture_output=True, text=True).stdout.split('\n')
-    stand = [l.split()[0] for l in events if '→ stand' in l]
+    stand = tune.stand_time(exe, cache)
     out = subprocess.run([exe, 'inspect', cache, '--csv', 'actors/man/com_velocity'], capture_output=True, text=True, check=True).stdout
     rows = [[float(x) for x in r] for r in list(csv.reader(io.StringIO(out)))[1:]]
     end = rows[-1][0]
     fastest = max(math.hypot(r[1], r[2]) for r in rows if r[0] >= end - 3)
-    outcome = 'falls' if sim.returncode else 'stands' if stand and fastest < 0.1 else 'moving'
+    outcome = 'falls' if sim.returncode else 'stands' if stand is not None and fastest < 0.1 else 'moving'
     return '%g m/s: %s at %.2f s, stand from %s s, last 3 s fastest %.2f m/s  %s' % (
-        speed, outcome, end, stand[0] if stand else '-', fastest, tmp)
+        speed, outcome, end, '%.4f' % stand if stand is not None else '-', fastest, tmp)
 
 
 def main():

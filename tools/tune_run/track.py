@@ -58,10 +58,8 @@ def trial(exe, run_yaml, stand_yaml, speed, a):
     tmp = tempfile.mkdtemp(prefix='track_')
     root = tune.make_root(tmp, run_yaml, stand_yaml)
     open(os.path.join(tmp, 'shot.yaml'), 'w').write(shot_text(speed, a.seconds, a.stop_at, a.slow))
-    sim = subprocess.run([exe, 'sim', os.path.join(tmp, 'shot.yaml'), '-o', os.path.join(tmp, 'c.h5'), '--force', '--quiet',
-                          '--root', root, '--failed', os.path.join(tmp, 'f.h5')], capture_output=True, text=True)
-    cache = os.path.join(tmp, 'c.h5') if os.path.exists(os.path.join(tmp, 'c.h5')) else os.path.join(tmp, 'f.h5')
-    if not os.path.exists(cache):
+    sim, cache = tune.simulate(exe, tmp, root, os.path.join(tmp, 'shot.yaml'))
+    if cache is None:
         return '%s %.2f m/s: no cache (%s)' % (tmp, speed, sim.stderr.strip().split('\n')[-1])
     out = subprocess.run([exe, 'inspect', cache, '--csv', 'actors/man/com', 'actors/man/com_velocity'], capture_output=True, text=True, check=True).stdout
     rows = [[float(x) for x in r] for r in list(csv.reader(io.StringIO(out)))[1:]]
@@ -73,10 +71,9 @@ def trial(exe, run_yaml, stand_yaml, speed, a):
     end = rows[-1]
     line = '%s %.2f m/s: %.2f s, end (%.1f, %.1f), worst %.2f m after 3 s' % (tmp, speed, end[0], end[1], end[2], worst)
     if a.stop_at is not None:
-        events = subprocess.run([exe, 'inspect', cache, '--events'], capture_output=True, text=True).stdout.split('\n')
-        stand = [l.split()[0] for l in events if '→ stand' in l]
+        stand = tune.stand_time(exe, cache)
         last3 = max(math.hypot(r[4], r[5]) for r in rows if r[0] >= end[0] - 3)
-        line += ', stand from %s s, last 3 s fastest %.2f m/s' % (stand[0] if stand else '-', last3)
+        line += ', stand from %s s, last 3 s fastest %.2f m/s' % ('%.4f' % stand if stand is not None else '-', last3)
     line += '\n    per 5 s: ' + ' '.join('%d:%.2f' % (5 * b, v) for b, v in sorted(per5.items()))
     if sim.returncode: line += '\n    ' + sim.stderr.strip().split('\n')[-1]
     return line

@@ -210,6 +210,20 @@ def shot_text(speed, seconds):
     text_shot = text_shot.replace('GROUND_STIFFNESS', os.environ.get('TUNE_GROUND_STIFFNESS', '1.0e6'))
     return text_shot.replace('GROUND_DISSIPATION', os.environ.get('TUNE_GROUND_DISSIPATION', '1.0'))
 
+def simulate(exe, tmp, root, shot):
+    """`athletics sim` of the shot file into tmp: the finished process and the cache it wrote,
+    c.h5, or f.h5 for a run that stopped (a fall); None if neither (the shot was rejected)."""
+    cache, failed = os.path.join(tmp, 'c.h5'), os.path.join(tmp, 'f.h5')
+    sim = subprocess.run([exe, 'sim', shot, '-o', cache, '--force', '--quiet', '--root', root, '--failed', failed],
+                         capture_output=True, text=True)
+    return sim, cache if os.path.exists(cache) else failed if os.path.exists(failed) else None
+
+def stand_time(exe, cache):
+    """When the stand behaviour took over in a run cache (s; the stop's hand-over), or None."""
+    events = subprocess.run([exe, 'inspect', cache, '--events'], capture_output=True, text=True).stdout.split('\n')
+    times = [float(l.split()[0]) for l in events if '→ stand' in l]
+    return times[0] if times else None
+
 def trial(exe, tmp, text, speed, seconds, stand_text=None):
     root = make_root(tmp, text, stand_text)
     shot = os.path.join(tmp, 'shot.yaml')

@@ -57,8 +57,8 @@ constexpr double kRunDefaultSpeed = 3.0;         // m/s, desired speed until a k
 // (tools/tune_run/suite.py --corner-acceleration A), eight start speeds nudged by up to
 // ±0.15 m/s. At 0.5 m/s^2 they held 8/8 at 3 and 4 m/s, 6/8 at 4.5 m/s and 4/4 at 2.5 m/s (its
 // nudges mirror upwards); at 0.75 m/s^2 8/8 at 4 m/s and 4/8 at 3 m/s; at 1 m/s^2 (the limit of
-// rounds 6-18) 3 of the 12 trials check allowed. (Round 6 had measured 1.0 on single trials of an older gait.) Change it with new
-// measurements.
+// rounds 6-18) 3 of the 12 trials check allowed. (Round 6 had measured 1.0 on single trials of
+// an older gait.) Change it with new measurements.
 constexpr double kRunMaxLateralAcceleration = 0.5;  // m/s^2
 // The fastest speed a run on a path may ask for (start.speed and every speed key). The runner
 // follows a path up to 4.5 m/s (a straight path from a running start, 20 s: 4/4 at 4.45-4.5 m/s,
