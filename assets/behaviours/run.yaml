@@ -37,6 +37,21 @@ run:
   speed_lead_max: 10             # m/s (10: off; 0.3-0.8 stalled the runner below the new speed)
   speed_trail_max: 0.1           # m/s (0.15: 4 -> 3 held 4/5; 0.3: 2/5)
   acceleration_lean_gain: 0.5    # x atan(a/g) (1: 3/5 in 4 -> 3; 2: 0/5)
+  # A change of speed paced while the speed asked for is above pinned_pacing_above is pinned,
+  # and stays pinned until the speed asked for is below pinned_until: the speed integral's
+  # share of the placement is held at steady_share's value (below) for the measured speed, in a
+  # speed-up for the speed speedup_share_lead of the way from it to the speed asked for. In a
+  # pinned speed-up equation 2's k is speedup_speed_gain and the foot lands no further behind
+  # the hip than speedup_placement_min; the acceleration lean's gain is
+  # pinned_acceleration_lean_gain. Chosen by hand with tools/tune_run/change.py 5 on eight
+  # nudges, 22 s; the variants tried and their counts are in docs/running.md, round 21.
+  # Changes that stay below 4.5 m/s (3 -> 4 -> 3, a stop's slow-down from 4) are not pinned.
+  pinned_pacing_above: 4.5       # m/s (10: never)
+  pinned_until: 4.0              # m/s
+  speedup_share_lead: 0.5        # 0-1
+  speedup_speed_gain: 0.08       # s (0: speed_gain)
+  speedup_placement_min: -0.03   # m (<= -1: off)
+  pinned_acceleration_lean_gain: 0.25
   speed_gain: 0.0473595               # k, s: hip-to-heel offset per m/s of speed error
   pitch_placement_gain: 0.0      # m/rad: heel further forward by this x (pelvis pitch error + 0.1 s x pitch rate)
   placement_actual_attitude: 0.226339   # 0-1: swing-leg IK in the desired (0) or actual (1) pelvis pitch frame
@@ -262,3 +277,7 @@ by_speed:
     heading_bandwidth: 3.99271
     roll_gain: 0.65544
     path_steer_by_velocity: 1    # round 13 (the lateral keys of the 4.0 set fail the 5 m/s run here)
+# The speed integral's share of the placement that steady running holds (m), by speed (m/s):
+# the mean over 10-20 s of a 20 s running start, at the liftoffs (tools/tune_run/steady_share.py).
+# A pinned change of speed holds the share at this (pinned_pacing_above).
+steady_share: [[2.5, 0.028], [3, -0.008], [3.25, -0.072], [3.5, -0.109], [3.75, -0.124], [4, -0.106], [4.25, -0.116], [4.5, -0.133], [4.75, -0.079], [4.9, -0.028], [5, 0.002]]

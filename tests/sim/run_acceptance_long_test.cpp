@@ -72,6 +72,15 @@ double fastestSecond(const SimRecording& run, double from, double to) {
   return fastest;
 }
 
+// The mean forward speed over the recording's last `seconds`.
+double meanOverLast(const SimRecording& run, double seconds) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < run.time.size(); ++i)
+    if (run.time[i] >= run.time.back() - seconds) sum += run.actors.at(0).comVelocity[3 * i], ++n;
+  return n ? sum / n : 0.0;
+}
+
 // 3 m/s, up to `top` over 2 s from 4 s, back to 3 over 2 s from 10 s. athletics check rejects
 // changes to or from above kRunMaxChangingSpeed (4.5 m/s), the run controller's measured
 // capability (shot.hpp), not the goal: a faster `top` is asked for with beyond_limits,
@@ -88,15 +97,20 @@ Shot speedChangeShot(const std::string& name, double seconds, double top) {
   return run_testing::runShot(name, seconds, keys);
 }
 
-// Speed 3 → 5 → 3 m/s, ramped, within one shot: no fall, and the change is made: a 1 s mean
-// within 3 % of 5 m/s before the ramp back.
+// Speed 3 → 5 → 3 m/s, ramped, within one shot: no fall, the change is made (a 1 s mean within
+// 3 % of 5 m/s before the ramp back) and undone (the last 3 s of 22 below 4 m/s, the middle of
+// the two speeds). Above 4.5 m/s the change is pinned (docs/running.md, round 21).
 TEST(RunAcceptance, SpeedChangeFromThreeToFiveAndBack) {
   bool fell = false;
-  const SimRecording run = runOrReport(speedChangeShot("speed_change", 16.0, 5.0), fell);
+  const SimRecording run = runOrReport(speedChangeShot("speed_change", 22.0, 5.0), fell);
   EXPECT_FALSE(fell);
+  ASSERT_FALSE(run.time.empty());
   const double fastest = fastestSecond(run, 4.0, 10.0);
-  std::printf("[ change   ] 3 -> 5 -> 3 m/s: fastest 1 s mean %.3f m/s (%s)\n", fastest, fell ? "fell" : "no fall");
+  const double last = meanOverLast(run, 3.0);
+  std::printf("[ change   ] 3 -> 5 -> 3 m/s: fastest 1 s mean %.3f m/s, last 3 s %.3f m/s (%s)\n", fastest, last,
+              fell ? "fell" : "no fall");
   EXPECT_GT(fastest, 0.97 * 5.0);
+  EXPECT_LT(last, 4.0);
 }
 
 // Speed 3 → 4 → 3 m/s (docs/running.md, round 7: the change is paced): no fall, a 1 s mean
@@ -106,15 +120,12 @@ TEST(RunAcceptance, SpeedChangeFromThreeToFourAndBack) {
   const SimRecording run = runOrReport(speedChangeShot("speed_change_4", 22.0, 4.0), fell);
   EXPECT_FALSE(fell);
   ASSERT_FALSE(run.time.empty());
-  double sum = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < run.time.size(); ++i)
-    if (run.time[i] >= run.time.back() - 3.0) sum += run.actors.at(0).comVelocity[3 * i], ++n;
   const double fastest = fastestSecond(run, 4.0, 10.0);
-  std::printf("[ change   ] 3 -> 4 -> 3 m/s: fastest 1 s mean %.3f m/s, last 3 s %.3f m/s (%s)\n", fastest, sum / n,
+  const double last = meanOverLast(run, 3.0);
+  std::printf("[ change   ] 3 -> 4 -> 3 m/s: fastest 1 s mean %.3f m/s, last 3 s %.3f m/s (%s)\n", fastest, last,
               fell ? "fell" : "no fall");
   EXPECT_GT(fastest, 0.97 * 4.0);
-  EXPECT_NEAR(sum / n, 3.0, 0.03 * 3.0);
+  EXPECT_NEAR(last, 3.0, 0.03 * 3.0);
 }
 
 // From a standing pose: run 30 m, stop, stand balanced for 3 s (the stand behaviour's state at

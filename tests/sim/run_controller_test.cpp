@@ -121,6 +121,33 @@ TEST(RunSchedule, InterpolatesTheBySpeedSetsAndHoldsBeyondTheEnds) {
   std::filesystem::remove(path);
 }
 
+// steady_share: the speed integral's steady share by speed (round 21), interpolated linearly
+// and held beyond the ends; rows are [speed, share] at increasing speeds, else an error that
+// names the row's line.
+TEST(RunSchedule, ReadsTheSteadyShareTable) {
+  const auto path = std::filesystem::temp_directory_path() / "athletics_run_steady_share.yaml";
+  std::ifstream in(std::string(ATHLETICS_SOURCE_DIR) + "/assets/behaviours/run.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = text.substr(0, text.find("\nsteady_share:")) + "\n";  // everything but the shipped table
+  std::ofstream(path) << text + "steady_share: [[3.0, 0.0], [4.0, -0.1]]\n";
+  const RunSchedule schedule = loadRunSchedule(path.string());
+  EXPECT_NEAR(schedule.steadyShareAt(3.5), -0.05, 1e-12);
+  EXPECT_NEAR(schedule.steadyShareAt(2.0), 0.0, 1e-12);
+  EXPECT_NEAR(schedule.steadyShareAt(6.0), -0.1, 1e-12);
+  const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
+  for (const char* bad : {"[[4.0, 0.0], [3.0, -0.1]]", "[[3.0, 0.0], [4.0]]", "[[3.0, zero]]"}) {
+    std::ofstream(path) << text + "steady_share:\n  " + bad + "\n";
+    try {
+      loadRunSchedule(path.string());
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+      EXPECT_NE(std::string(e.what()).find("increasing speeds"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(RunParameters, RejectsAnUnknownConstant) {
   const auto path = std::filesystem::temp_directory_path() / "athletics_run_params_unknown.yaml";
   std::ifstream in(std::string(ATHLETICS_SOURCE_DIR) + "/assets/behaviours/run.yaml");
@@ -228,6 +255,30 @@ TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
   std::printf("[ slow     ] 4 -> 3 m/s: mean %.3f m/s over 6-7 s\n", mean);
   EXPECT_LT(mean, 3.7);
   EXPECT_GT(mean, 2.9);  // slowing, not falling back below the speed asked for
+}
+
+// A pinned speed-up (round 21): from 3 to 5 m/s, a key at 1 s ramping over 2 s. Above 4.5 m/s
+// asked for, the speed integral's share is held at its measured steady value and the foot
+// lands no further behind the hip than 0.03 m: the runner gets to 5 m/s (mean over 4-7 s
+// 4.96 m/s). Unpinned (pinned_pacing_above 10) the integral winds to its limit, the feet land
+// behind the COM and he falls forward at 3.4 s.
+TEST(RunSpeedChange, APinnedSpeedUpGetsToFiveMetresPerSecond) {
+  const Shot shot = run_testing::runShot("run_speed_up_to_5", 7.0,
+                                         "    start: {speed: 3.0}\n"
+                                         "    beyond_limits: true\n"  // a change to 5 m/s is beyond check's 4.5 (shot.hpp)
+                                         "    choreography:\n"
+                                         "      - {time: 0, speed: 3.0, ramp: 0}\n"
+                                         "      - {time: 1, speed: 5.0, ramp: 2}\n");
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  const SimRecording run = runSimulation(shot, config);  // a fall throws
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < run.time.size(); ++i)
+    if (run.time[i] >= 4.0) sum += run.actors.at(0).comVelocity[3 * i], ++n;
+  ASSERT_GT(n, 0);
+  std::printf("[ speed-up ] 3 -> 5 m/s: mean %.3f m/s over 4-7 s\n", sum / n);
+  EXPECT_NEAR(sum / n, 5.0, 0.05 * 5.0);
 }
 
 // A stop from faster than stop_approach_speed (3 m/s) + 0.2 first slows to it, paced like a

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 #include "athletics/errors.hpp"
@@ -44,6 +46,12 @@ const std::vector<RunField>& runFields() {
     {"speed_integral_start", &RunParameters::speedIntegralStart, false},
     {"speed_integral_steady", &RunParameters::speedIntegralSteady, false},
     {"descent_integral_rate", &RunParameters::descentIntegralRate, false},
+    {"speedup_speed_gain", &RunParameters::speedupSpeedGain, false},
+    {"speedup_placement_min", &RunParameters::speedupPlacementMin, false},
+    {"speedup_share_lead", &RunParameters::speedupShareLead, false},
+    {"pinned_pacing_above", &RunParameters::pinnedPacingAbove, false},
+    {"pinned_until", &RunParameters::pinnedUntil, false},
+    {"pinned_acceleration_lean_gain", &RunParameters::pinnedAccelerationLeanGain, false},
     {"speed_lead_max", &RunParameters::speedLeadMax, false},
     {"speed_trail_max", &RunParameters::speedTrailMax, false},
     {"acceleration_lean_gain", &RunParameters::accelerationLeanGain, false},
@@ -206,6 +214,24 @@ RunSchedule loadRunSchedule(const std::string& path) {
   const YAML::Node run = root["run"];
   if (!run || !run.IsMap()) throw InputError({path, 0, 0}, "run", "missing the run constants");
   readRunConstants(run, path, "run", true, schedule.base);
+  if (const YAML::Node table = root["steady_share"]) {
+    const auto bad = [&](const YAML::Node& at) {
+      return InputError({path, at.Mark().line + 1, at.Mark().column + 1}, "steady_share",
+                        "expected a list of [speed m/s, share m] at increasing speeds");
+    };
+    if (!table.IsSequence()) throw bad(table);
+    for (const YAML::Node& row : table) {
+      if (!row.IsSequence() || row.size() != 2) throw bad(row);
+      std::pair<double, double> point;
+      try {
+        point = {row[0].as<double>(), row[1].as<double>()};
+      } catch (const YAML::BadConversion&) {
+        throw bad(row);
+      }
+      if (!schedule.steadyShare.empty() && point.first <= schedule.steadyShare.back().first) throw bad(row);
+      schedule.steadyShare.push_back(point);
+    }
+  }
   const YAML::Node bySpeed = root["by_speed"];
   if (!bySpeed) return schedule;
   if (!bySpeed.IsSequence())
@@ -232,18 +258,36 @@ RunSchedule loadRunSchedule(const std::string& path) {
 
 RunParameters loadRunParameters(const std::string& path) { return loadRunSchedule(path).base; }
 
-RunParameters RunSchedule::at(double speed) const {
-  if (points.empty()) return base;
-  if (speed <= points.front().first) return points.front().second;
-  if (speed >= points.back().first) return points.back().second;
+namespace {
+
+// Where `speed` falls in a list of increasing speeds: the entry at or below it and the weight of
+// the next one, held at the ends (weight 0 there).
+template <typename T>
+std::pair<std::size_t, double> bracket(const std::vector<std::pair<double, T>>& points, double speed) {
+  if (speed <= points.front().first) return {0, 0.0};
+  if (speed >= points.back().first) return {points.size() - 1, 0.0};
   std::size_t i = 1;
   while (points[i].first < speed) ++i;
-  const auto& [v0, p0] = points[i - 1];
-  const auto& [v1, p1] = points[i];
-  const double w = (speed - v0) / (v1 - v0);
+  return {i - 1, (speed - points[i - 1].first) / (points[i].first - points[i - 1].first)};
+}
+
+}  // namespace
+
+RunParameters RunSchedule::at(double speed) const {
+  if (points.empty()) return base;
+  const auto [i, w] = bracket(points, speed);
+  if (w == 0) return points[i].second;
+  const RunParameters& p0 = points[i].second;
+  const RunParameters& p1 = points[i + 1].second;
   RunParameters p = p0;
   for (const RunField& field : runFields()) p.*(field.member) = (1 - w) * p0.*(field.member) + w * p1.*(field.member);
   return p;
+}
+
+double RunSchedule::steadyShareAt(double speed) const {
+  if (steadyShare.empty()) return 0;
+  const auto [i, w] = bracket(steadyShare, speed);
+  return w == 0 ? steadyShare[i].second : (1 - w) * steadyShare[i].second + w * steadyShare[i + 1].second;
 }
 
 Vec2 footPlacement(double ts, const Vec2& velocity, const Vec2& desired, double heading, double footLength, double k) {
@@ -290,6 +334,7 @@ RunController::RunController(const ActorModel& actor, const SimbodyMatterSubsyst
       schedule_(std::move(schedule)),
       p_(schedule_.base),
       stand_(actor, matter, std::move(standParameters)) {
+  trace_ = std::getenv("ATHLETICS_RUN_TRACE") != nullptr;
   p_ = schedule_.at(desiredSpeed(0));
   forwardSpeedFiltered_ = actor.actor->startSpeed;
   const char* sides[2] = {"l", "r"};
@@ -450,7 +495,10 @@ void RunController::governSpeed(double t, double forwardSpeed, double dt) {
   // the start, and one to exactly 3 did not; docs/running.md, round 11.)
   const bool rampingUp = rampUpSpeed(t) < target;
   if (stopping_ || handoverTime_ >= 0 || rampingUp) pacing_ = false;
-  else if (choreographySpeed(std::max(0.0, t - 0.01)) != target) pacing_ = true;  // (before 0 it is the start speed, not a ramp)
+  else if (const double before = choreographySpeed(std::max(0.0, t - 0.01)); before != target) {  // (before 0 it is the start speed, not a ramp)
+    pacing_ = true;
+    pacingUp_ = target > before;
+  }
   else if (std::abs(target - forwardSpeedFiltered_) < 0.05) pacing_ = false;
 }
 
@@ -708,7 +756,9 @@ void RunController::computeTargets(const SimTK::State& state) {
                         : (rampUpSpeed(t) < choreographySpeed(t) ? 0.0 : 1.0);
     const double tsPlacement = stanceEstimate_ - boundWeight * std::max(0.0, stanceEstimate_ - p_.placementStanceMax);
     Vec2 hh = footPlacement(tsPlacement, Vec2(velocity[0], velocity[1]), desiredVelocity, 0, footLength_,
-                            stopping_ ? p_.stopSpeedGain : p_.speedGain);
+                            stopping_                                ? p_.stopSpeedGain
+                            : speedingUp_ && p_.speedupSpeedGain > 0 ? p_.speedupSpeedGain
+                                                                     : p_.speedGain);
     // Equation 3's sideways term, optionally with its own gain and from the mean velocity of the
     // last step (liftoff to liftoff: a stance and a flight): the velocity of one flight swings
     // sideways with every step (the wide gait), and correcting that swing widens the next step
@@ -735,6 +785,12 @@ void RunController::computeTargets(const SimTK::State& state) {
     // Integral action on the speed error: equation 2's proportional term leaves a steady-state
     // error (each stance loses energy the foot placement does not know about).
     hh[0] += std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit);
+    // A speed-up to 5 m/s asks for more speed than the runner has, and equation 2 answers with a
+    // foot placed behind the hip; from about 0.1 m behind it the body pitches over the stance
+    // foot, the flight collapses and the runner falls forward while "accelerating" (3 -> 5 m/s
+    // traced: round 21). So in a pinned speed-up the foot lands no further back than
+    // speedup_placement_min.
+    if (speedingUp_) hh[0] = std::max(hh[0], p_.speedupPlacementMin);
     // The stop's walking steps begin: the heel to the capture point (capturePlacement).
     if (stopping_ && Vec2(velocity[0], velocity[1]).norm() < p_.stopFinalSpeed) hh[0] = capturePlacement(velocity[0], com.position[2]);
     // A stopping runner's steps are narrower: each stance off the COM's line pushes it sideways,
@@ -966,7 +1022,11 @@ void RunController::update(const SimTK::State& state) {
       if (lastReference_ >= 0) referenceRate_ += ((reference - lastReference_) / dt - referenceRate_) * std::min(1.0, dt / 0.1);
       lastReference_ = reference;
     }
-    accelerationLean_ = pacing_ ? p_.accelerationLeanGain * accelerationLean(referenceRate_) : 0.0;
+    // A paced change while the speed asked for is above pinned_pacing_above is "pinned" (below).
+    pinned_ = pacing_ && !schedule_.steadyShare.empty() &&
+              (reference > schedule_.base.pinnedPacingAbove || (pinned_ && reference > schedule_.base.pinnedUntil));
+    speedingUp_ = pinned_ && pacingUp_;
+    accelerationLean_ = pacing_ ? (pinned_ ? p_.pinnedAccelerationLeanGain : p_.accelerationLeanGain) * accelerationLean(referenceRate_) : 0.0;
     // While a change of speed is paced, a change of the speed integral's gain between the
     // by_speed sets rescales the integral so that its share of the placement (gain × integral,
     // m) is kept, not multiplied by the new gain (measured: 3 -> 4 -> 3 m/s held 3/5 without
@@ -977,13 +1037,23 @@ void RunController::update(const SimTK::State& state) {
     if (!stopping_) speedErrorIntegral_ += (forward - reference) * dt;
     if (p_.speedIntegralGain > 0)  // anti-windup: no more than the offset's clamp
       speedErrorIntegral_ = std::clamp(speedErrorIntegral_, -p_.speedIntegralLimit / p_.speedIntegralGain, p_.speedIntegralLimit / p_.speedIntegralGain);
+    // A pinned change: the integral's share is the one steady running holds (steady_share,
+    // measured) at the measured speed, in a speed-up at a speed speedup_share_lead of the way
+    // from it to the speed asked for; equation 2's own term carries the change. Integrating the
+    // error instead wound the share to its limit on the way from 3 to 5 m/s, and the runner
+    // overshot 5 m/s by 0.5-1 m/s and fell; in the slow-down from there the share rose 0.12 m in
+    // 1.3 s towards the 5.0 set's steady share, and a braking stance lost its flight (round 21).
+    if (pinned_ && p_.speedIntegralGain > 0) {
+      const double at = forwardSpeedFiltered_ + (speedingUp_ ? p_.speedupShareLead : 0.0) * (reference - forwardSpeedFiltered_);
+      speedErrorIntegral_ = std::clamp(schedule_.steadyShareAt(at), -p_.speedIntegralLimit, p_.speedIntegralLimit) / p_.speedIntegralGain;
+    }
     // A paced slow-down: the integral's share of the placement rises at least at
     // descent_integral_rate towards the steady share of the speed asked for now. Steady running
     // holds the share near -0.11 m at 3.5-4.5 m/s and near 0 at 3 m/s; paced at
     // speed_trail_max (0.1 m/s of error), the integral alone climbed that 0.1 m at 0.01 m/s,
     // and 4 -> 3 m/s took 10 s (docs/running.md, round 19). The speed asked for falls only as
     // fast as the runner slows, so the steady share it gives follows the runner's deceleration.
-    if (pacing_ && p_.descentIntegralRate > 0 && p_.speedIntegralGain > 0 && choreographySpeed(t) < reference) {
+    if (pacing_ && !pinned_ && p_.descentIntegralRate > 0 && p_.speedIntegralGain > 0 && choreographySpeed(t) < reference) {
       const double share = p_.speedIntegralGain * speedErrorIntegral_;
       const double floor = std::min(p_.speedIntegralSteady, share + p_.descentIntegralRate * dt);
       if (share < floor) speedErrorIntegral_ = floor / p_.speedIntegralGain;
@@ -1161,6 +1231,9 @@ void RunController::update(const SimTK::State& state) {
         liftoffTimes_[0] = liftoffTimes_[1];
         comAtLiftoff_[1] = Vec2(com.position[0], com.position[1]);
         liftoffTimes_[1] = t;
+        if (trace_)  // ATHLETICS_RUN_TRACE (tools/tune_run/steady_share.py reads it)
+          std::fprintf(stderr, "run-trace liftoff t %.4f forward %.4f desired %.4f share %.5f\n", t, forwardSpeedFiltered_, desiredSpeed(t),
+                       std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit));
         const int leaving = active_;
         active_ = 1 - active_;
         alphaLo_[0] = angle_[legs_[leaving].hipPitch].at(t);

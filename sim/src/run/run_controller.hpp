@@ -29,6 +29,16 @@ struct RunParameters {
   double speedIntegralStart = 0;     // m: the integral's share of the placement a running start begins with (4.0 set: its steady share)
   double speedIntegralSteady = 0;    // m: the integral's share that steady running at this set's speed holds (measured)
   double descentIntegralRate = 0;    // m/s: while a slow-down is paced, the share rises at least this fast towards speed_integral_steady (0: off)
+  // A change of speed paced while the speed asked for is above pinned_pacing_above is pinned
+  // until it is below pinned_until (both read from the base set): the speed integral's share
+  // is held at steady_share's (docs/running.md, round 21). In a pinned speed-up, equation 2's k
+  // is speedup_speed_gain and the foot lands no further behind the hip than speedup_placement_min.
+  double pinnedPacingAbove = 10;         // m/s (10: never)
+  double pinnedUntil = 10;               // m/s: once pinned, a change stays pinned until the speed asked for is below this
+  double speedupShareLead = 0;           // 0-1: a pinned speed-up's share is steady_share's this far from the measured speed to the asked
+  double speedupSpeedGain = 0;           // s (0: speed_gain)
+  double speedupPlacementMin = -1;       // m (<= -1: off)
+  double pinnedAccelerationLeanGain = 0; // acceleration_lean_gain while pinned
   double speedLeadMax = 10;          // m/s: while a change of speed is paced, the speed asked for is at most this above the measured one (10: off)
   double speedTrailMax = 10;         // m/s: ... and at most this below it (10: off)
   double accelerationLeanGain = 0;   // × atan(a/g), a the rate of the paced speed asked for: the stance pitch target leans into it
@@ -165,6 +175,10 @@ struct RunSchedule {
   RunParameters base;
   std::vector<std::pair<double, RunParameters>> points;  // increasing speed (m/s); empty: base at every speed
   RunParameters at(double speed) const;
+  // run.yaml's `steady_share`: the integral's share of the placement that steady running holds,
+  // measured at increasing speeds (m/s, m), interpolated linearly, held beyond the ends.
+  std::vector<std::pair<double, double>> steadyShare;
+  double steadyShareAt(double speed) const;  // 0 if the table is empty
 };
 RunSchedule loadRunSchedule(const std::string& path);
 RunParameters loadRunParameters(const std::string& path);  // the base set
@@ -297,6 +311,10 @@ class RunController : public ActorController {
   double firstFootDown_ = -1;         // s, the jump stop's first foot on the ground (< 0: not yet)
   bool finalStep_ = false;            // the stop walks: no push-off, each idle foot comes down ahead (capturePlacement)
   double stopStart_ = 0, stopFromSpeed_ = 0;  // s, m/s
+  bool trace_ = false;                // ATHLETICS_RUN_TRACE set: print each liftoff's speeds and share to stderr
+  bool pacingUp_ = false;             // the paced change's ramp is to a higher speed (governSpeed())
+  bool pinned_ = false;               // a pinned change (pinned_pacing_above; update())
+  bool speedingUp_ = false;           // pinned_ && pacingUp_
   double approachStart_ = -1;         // s, a stop's slow-down to stop_approach_speed began (< 0: none)
   double approachFromSpeed_ = 0;      // m/s, the shot's speed then
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)

@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Measure run.yaml's `steady_share`: the speed integral's share of the foot placement (m) that
+steady running holds at each speed. Per speed, a running start of SECONDS (tune.py's straight-run
+trial, `start.speed` = the speed) with ATHLETICS_RUN_TRACE set, which makes the run controller
+print the share at every liftoff; the share is the mean over the liftoffs from FROM s on.
+Prints one row per speed and then the table as run.yaml writes it (a run that falls before
+SECONDS is reported and left out of the table).
+
+usage: steady_share.py SPEED... [key=value ...]   (run.yaml constants, as in tune.py)
+env: RUNYAML (assets/behaviours/run.yaml), EXE (build-run/bin/athletics), SECONDS (20), FROM (10), JOBS (2)
+"""
+import os, re, subprocess, sys, tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import tune
+
+LIFTOFF = re.compile(r'^run-trace liftoff t (\S+) forward (\S+) desired (\S+) share (\S+)$')
+
+
+def measure(exe, text, speed, seconds, start):
+    """(speed, seconds run, liftoffs counted, mean forward speed, mean share) of one trial."""
+    tmp = tempfile.mkdtemp(prefix='steady_share_')
+    root = tune.make_root(tmp, text)
+    shot = os.path.join(tmp, 'shot.yaml')
+    open(shot, 'w').write(tune.shot_text(speed, seconds))
+    env = dict(os.environ, ATHLETICS_RUN_TRACE='1')
+    sim = subprocess.run([exe, 'sim', shot, '-o', os.path.join(tmp, 'c.h5'), '--force', '--quiet', '--root', root,
+                          '--failed', os.path.join(tmp, 'f.h5')], capture_output=True, text=True, env=env)
+    rows = [tuple(float(x) for x in m.groups()) for m in map(LIFTOFF.match, sim.stderr.splitlines()) if m]
+    ran = rows[-1][0] if rows else 0.0
+    if sim.returncode == 0: ran = seconds
+    late = [r for r in rows if r[0] >= start]
+    if not late: return speed, ran, 0, 0.0, 0.0
+    return speed, ran, len(late), sum(r[1] for r in late) / len(late), sum(r[3] for r in late) / len(late)
+
+
+def main():
+    args = [a for a in sys.argv[1:] if '=' not in a]
+    if not args: sys.exit(__doc__)
+    speeds = [float(a) for a in args]
+    text, _ = tune.apply_overrides(tune.read_yaml(os.environ.get('RUNYAML', os.path.join(tune.ROOT, 'assets/behaviours/run.yaml'))),
+                                   [a for a in sys.argv[1:] if '=' in a])
+    exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
+    seconds, start = float(os.environ.get('SECONDS', '20')), float(os.environ.get('FROM', '10'))
+    with ThreadPoolExecutor(int(os.environ.get('JOBS', '2'))) as pool:
+        results = list(pool.map(lambda v: measure(exe, text, v, seconds, start), speeds))
+    table = []
+    for speed, ran, n, forward, share in results:
+        held = ran >= seconds - 1e-6
+        print(f'{speed:g} m/s: ran {ran:.2f} s{"" if held else " (fell)"}, {n} liftoffs from {start:g} s, '
+              f'forward {forward:.3f} m/s, share {share:+.4f} m', flush=True)
+        if held and n: table.append(f'[{speed:g}, {share:.3f}]')
+    print('steady_share: [' + ', '.join(table) + ']')
+
+
+if __name__ == '__main__':
+    main()
