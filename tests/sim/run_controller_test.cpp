@@ -260,7 +260,7 @@ TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
 // A pinned speed-up (round 21): from 3 to 5 m/s, a key at 1 s ramping over 2 s. Above 4.5 m/s
 // asked for, the speed integral's share is held at its measured steady value and the foot
 // lands no further behind the hip than 0.03 m: the runner gets to 5 m/s (mean over 4-7 s
-// 5.001 m/s). Unpinned (pinned_pacing_above 10) the integral winds to its limit, the feet land
+// 5.017 m/s). Unpinned (pinned_pacing_above 10) the integral winds to its limit, the feet land
 // behind the COM and he falls forward at 3.4 s.
 TEST(RunSpeedChange, APinnedSpeedUpGetsToFiveMetresPerSecond) {
   const Shot shot = run_testing::runShot("run_speed_up_to_5", 7.0,

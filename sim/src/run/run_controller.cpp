@@ -756,9 +756,9 @@ void RunController::computeTargets(const SimTK::State& state) {
                         : (rampUpSpeed(t) < choreographySpeed(t) ? 0.0 : 1.0);
     const double tsPlacement = stanceEstimate_ - boundWeight * std::max(0.0, stanceEstimate_ - p_.placementStanceMax);
     Vec2 hh = footPlacement(tsPlacement, Vec2(velocity[0], velocity[1]), desiredVelocity, 0, footLength_,
-                            stopping_                                ? p_.stopSpeedGain
-                            : speedingUp_ && p_.speedupSpeedGain > 0 ? p_.speedupSpeedGain
-                                                                     : p_.speedGain);
+                            stopping_                                    ? p_.stopSpeedGain
+                            : pinnedSpeedUp() && p_.speedupSpeedGain > 0 ? p_.speedupSpeedGain
+                                                                         : p_.speedGain);
     // Equation 3's sideways term, optionally with its own gain and from the mean velocity of the
     // last step (liftoff to liftoff: a stance and a flight): the velocity of one flight swings
     // sideways with every step (the wide gait), and correcting that swing widens the next step
@@ -790,7 +790,7 @@ void RunController::computeTargets(const SimTK::State& state) {
     // foot, the flight collapses and the runner falls forward while "accelerating" (3 -> 5 m/s
     // traced: round 21). So in a pinned speed-up the foot lands no further back than
     // speedup_placement_min.
-    if (speedingUp_) hh[0] = std::max(hh[0], p_.speedupPlacementMin);
+    if (pinnedSpeedUp()) hh[0] = std::max(hh[0], p_.speedupPlacementMin);
     // The stop's walking steps begin: the heel to the capture point (capturePlacement).
     if (stopping_ && Vec2(velocity[0], velocity[1]).norm() < p_.stopFinalSpeed) hh[0] = capturePlacement(velocity[0], com.position[2]);
     // A stopping runner's steps are narrower: each stance off the COM's line pushes it sideways,
@@ -1025,7 +1025,6 @@ void RunController::update(const SimTK::State& state) {
     // A paced change while the speed asked for is above pinned_pacing_above is "pinned" (below).
     pinned_ = pacing_ && !schedule_.steadyShare.empty() &&
               (reference > schedule_.base.pinnedPacingAbove || (pinned_ && reference > schedule_.base.pinnedUntil));
-    speedingUp_ = pinned_ && pacingUp_;
     accelerationLean_ = pacing_ ? (pinned_ ? p_.pinnedAccelerationLeanGain : p_.accelerationLeanGain) * accelerationLean(referenceRate_) : 0.0;
     // While a change of speed is paced, a change of the speed integral's gain between the
     // by_speed sets rescales the integral so that its share of the placement (gain × integral,
@@ -1044,7 +1043,7 @@ void RunController::update(const SimTK::State& state) {
     // overshot 5 m/s by 0.5-1 m/s and fell; in the slow-down from there the share rose 0.12 m in
     // 1.3 s towards the 5.0 set's steady share, and a braking stance lost its flight (round 21).
     if (pinned_ && p_.speedIntegralGain > 0) {
-      const double at = forwardSpeedFiltered_ + (speedingUp_ ? p_.speedupShareLead : 0.0) * (reference - forwardSpeedFiltered_);
+      const double at = forwardSpeedFiltered_ + (pinnedSpeedUp() ? p_.speedupShareLead : 0.0) * (reference - forwardSpeedFiltered_);
       speedErrorIntegral_ = std::clamp(schedule_.steadyShareAt(at), -p_.speedIntegralLimit, p_.speedIntegralLimit) / p_.speedIntegralGain;
     }
     // A paced slow-down: the integral's share of the placement rises at least at

@@ -314,7 +314,7 @@ class RunController : public ActorController {
   bool trace_ = false;                // ATHLETICS_RUN_TRACE set: print each liftoff's speeds and share to stderr
   bool pacingUp_ = false;             // the paced change's ramp is to a higher speed (governSpeed())
   bool pinned_ = false;               // a pinned change (pinned_pacing_above; update())
-  bool speedingUp_ = false;           // pinned_ && pacingUp_
+  bool pinnedSpeedUp() const { return pinned_ && pacingUp_; }
   double approachStart_ = -1;         // s, a stop's slow-down to stop_approach_speed began (< 0: none)
   double approachFromSpeed_ = 0;      // m/s, the shot's speed then
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)
