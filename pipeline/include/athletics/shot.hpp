@@ -70,6 +70,9 @@ constexpr double kRunMaxPathSpeed = 4.5;  // m/s
 // by up to 0.02 m/s): 3 -> 4 -> 3 m/s held 5/5 (16 s), 4 -> 3 5/5, 2.5 -> 3.5 5/5, 4 -> 4.5 5/5,
 // 3.5 -> 4.5 4/5; 3 -> 4.5 -> 3 held 1/5 and every change to or from 5 m/s 0/5 (3 -> 5, 4 -> 5,
 // 4.5 -> 5, 5 -> 4, and 4 -> 5 over 6 s). 5 m/s itself holds as a steady run from start.speed.
+// Round 21 (pinned changes above 4.5 m/s): 3 -> 5 -> 3 reaches 5 m/s at 8 of 8 nudged starts,
+// but half of them fall in the slow-down, which also ends 0.2-0.3 m/s above 3 m/s after 22 s;
+// so the limit stays until the slow-down comes all the way down.
 constexpr double kRunMaxSpeedChange = 1.0;    // m/s per speed key
 constexpr double kRunMaxChangingSpeed = 4.5;  // m/s, the fastest speed a change may start or end at
 // How far start.position may be from a path's first point: the runner's pelvis starts up to
