@@ -9,7 +9,7 @@ SECONDS is reported and left out of the table).
 usage: steady_share.py SPEED... [key=value ...]   (run.yaml constants, as in tune.py)
 env: RUNYAML (assets/behaviours/run.yaml), EXE (build-run/bin/athletics), SECONDS (20), FROM (10), JOBS (2)
 """
-import os, re, subprocess, sys, tempfile
+import os, re, sys, tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -25,9 +25,7 @@ def measure(exe, text, speed, seconds, start):
     root = tune.make_root(tmp, text)
     shot = os.path.join(tmp, 'shot.yaml')
     open(shot, 'w').write(tune.shot_text(speed, seconds))
-    env = dict(os.environ, ATHLETICS_RUN_TRACE='1')
-    sim = subprocess.run([exe, 'sim', shot, '-o', os.path.join(tmp, 'c.h5'), '--force', '--quiet', '--root', root,
-                          '--failed', os.path.join(tmp, 'f.h5')], capture_output=True, text=True, env=env)
+    sim, _ = tune.simulate(exe, tmp, root, shot)  # with ATHLETICS_RUN_TRACE set (main())
     rows = [tuple(float(x) for x in m.groups()) for m in map(LIFTOFF.match, sim.stderr.splitlines()) if m]
     ran = rows[-1][0] if rows else 0.0
     if sim.returncode == 0: ran = seconds
@@ -44,6 +42,7 @@ def main():
                                    [a for a in sys.argv[1:] if '=' in a])
     exe = os.environ.get('EXE', os.path.join(tune.ROOT, 'build-run/bin/athletics'))
     seconds, start = float(os.environ.get('SECONDS', '20')), float(os.environ.get('FROM', '10'))
+    os.environ['ATHLETICS_RUN_TRACE'] = '1'  # the simulations inherit it
     with ThreadPoolExecutor(int(os.environ.get('JOBS', '2'))) as pool:
         results = list(pool.map(lambda v: measure(exe, text, v, seconds, start), speeds))
     table = []
