@@ -52,6 +52,12 @@ run:
   speedup_speed_gain: 0.08       # s (0: speed_gain)
   speedup_placement_min: -0.03   # m (<= -1: off)
   pinned_acceleration_lean_gain: 0.25
+  # A pinned slow-down's share is steady_share's + slowdown_share_offset (braking), and from its
+  # start until its pacing ends the thrust scale is at most thrust_scale_steady (by_speed: what
+  # steady running holds, measured by tools/tune_run/steady_share.py; 0: no bound). Chosen with
+  # change.py 5 and 5 -> 3 m/s ensembles (docs/running.md, round 22).
+  slowdown_share_offset: 0.03    # m
+  thrust_scale_steady: 0.92      # the base set's, at 3 m/s
   speed_gain: 0.0473595               # k, s: hip-to-heel offset per m/s of speed error
   pitch_placement_gain: 0.0      # m/rad: heel further forward by this x (pelvis pitch error + 0.1 s x pitch rate)
   placement_actual_attitude: 0.226339   # 0-1: swing-leg IK in the desired (0) or actual (1) pelvis pitch frame
@@ -209,6 +215,7 @@ by_speed:
   - speed: 2.5                 # the base set, as tuned for 2.5-3 m/s
   - speed: 3.0                 # the base set
   - speed: 4.0
+    thrust_scale_steady: 1.40      # round 22: measured
     thrust_energy_gain_deg: 30   # round 19 by hand: with thrust_vz_gain_deg 15, 3 -> 4 -> 3 m/s reaches 4 m/s at 4 of 4 nudges (0: 2 of 4; docs/running.md)
     thrust_vz_gain_deg: 15
     speed_integral_steady: -0.111  # round 19: measured, as the base set's
@@ -246,6 +253,7 @@ by_speed:
     lateral_speed_gain: 0.1      # round 13: the standing start at 4 m/s within 0.26 m of its path
     lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
+    thrust_scale_steady: 2.0       # round 22: measured (thrust_scale_max)
     speed_integral_steady: 0.002   # round 19: measured, as the base set's
     speed_integral_gain: 0.157831
     speed_integral_limit: 0.151724

@@ -257,28 +257,47 @@ TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
   EXPECT_GT(mean, 2.9);  // slowing, not falling back below the speed asked for
 }
 
-// A pinned speed-up (round 21): from 3 to 5 m/s, a key at 1 s ramping over 2 s. Above 4.5 m/s
-// asked for, the speed integral's share is held at its measured steady value and the foot
-// lands no further behind the hip than 0.03 m: the runner gets to 5 m/s (mean over 4-7 s
-// 5.017 m/s). Unpinned (pinned_pacing_above 10) the integral winds to its limit, the feet land
-// behind the COM and he falls forward at 3.4 s.
-TEST(RunSpeedChange, APinnedSpeedUpGetsToFiveMetresPerSecond) {
-  const Shot shot = run_testing::runShot("run_speed_up_to_5", 7.0,
-                                         "    start: {speed: 3.0}\n"
-                                         "    beyond_limits: true\n"  // a change to 5 m/s is beyond check's 4.5 (shot.hpp)
-                                         "    choreography:\n"
-                                         "      - {time: 0, speed: 3.0, ramp: 0}\n"
-                                         "      - {time: 1, speed: 5.0, ramp: 2}\n");
+// A change of speed beyond check's limits (shot.hpp): a running start at `from` m/s, a key at
+// 1 s ramping to `to` over 2 s; returns the mean forward speed from `meanFrom` s to the end.
+double meanSpeedAfterAChange(const char* name, double seconds, double from, double to, double meanFrom) {
+  char actor[256];
+  std::snprintf(actor, sizeof actor,
+                "    start: {speed: %g}\n"
+                "    beyond_limits: true\n"
+                "    choreography:\n"
+                "      - {time: 0, speed: %g, ramp: 0}\n"
+                "      - {time: 1, speed: %g, ramp: 2}\n",
+                from, from, to);
+  const Shot shot = run_testing::runShot(name, seconds, actor);
   SimConfig config;
   config.projectRoot = ATHLETICS_SOURCE_DIR;
   const SimRecording run = runSimulation(shot, config);  // a fall throws
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < run.time.size(); ++i)
-    if (run.time[i] >= 4.0) sum += run.actors.at(0).comVelocity[3 * i], ++n;
-  ASSERT_GT(n, 0);
-  std::printf("[ speed-up ] 3 -> 5 m/s: mean %.3f m/s over 4-7 s\n", sum / n);
-  EXPECT_NEAR(sum / n, 5.0, 0.05 * 5.0);
+    if (run.time[i] >= meanFrom) sum += run.actors.at(0).comVelocity[3 * i], ++n;
+  EXPECT_GT(n, 0);
+  return n > 0 ? sum / n : 0.0;
+}
+
+// A pinned speed-up (round 21): from 3 to 5 m/s. Above 4.5 m/s asked for, the speed integral's
+// share is held at its measured steady value and the foot lands no further behind the hip than
+// 0.03 m: the runner gets to 5 m/s (mean over 4-7 s 5.017 m/s). Unpinned (pinned_pacing_above
+// 10) the integral winds to its limit, the feet land behind the COM and he falls forward at 3.4 s.
+TEST(RunSpeedChange, APinnedSpeedUpGetsToFiveMetresPerSecond) {
+  const double mean = meanSpeedAfterAChange("run_speed_up_to_5", 7.0, 3.0, 5.0, 4.0);
+  std::printf("[ speed-up ] 3 -> 5 m/s: mean %.3f m/s over 4-7 s\n", mean);
+  EXPECT_NEAR(mean, 5.0, 0.05 * 5.0);
+}
+
+// A pinned slow-down (round 22): from 5 to 4 m/s. The share is steady_share's +
+// slowdown_share_offset and the push-off's thrust scale at most thrust_scale_steady: mean
+// 4.015 m/s over the last 3 s. Without them (both 0) the share pinned to the steady one of the
+// measured speed has nothing to brake with: 4.302 m/s, and it fails.
+TEST(RunSpeedChange, APinnedSlowDownFromFiveComesDownToFour) {
+  const double mean = meanSpeedAfterAChange("run_slow_down_from_5", 12.0, 5.0, 4.0, 9.0);
+  std::printf("[ slow-down ] 5 -> 4 m/s: mean %.3f m/s over 9-12 s\n", mean);
+  EXPECT_NEAR(mean, 4.0, 0.03 * 4.0);
 }
 
 // A stop from faster than stop_approach_speed (3 m/s) + 0.2 first slows to it, paced like a

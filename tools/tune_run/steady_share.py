@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Measure run.yaml's `steady_share`: the speed integral's share of the foot placement (m) that
-steady running holds at each speed. Per speed, a running start of SECONDS (tune.py's straight-run
+steady running holds at each speed, and the push-off's thrust scale it holds (the by_speed sets'
+`thrust_scale_steady`). Per speed, a running start of SECONDS (tune.py's straight-run
 trial, `start.speed` = the speed) with ATHLETICS_RUN_TRACE set, which makes the run controller
-print the share at every liftoff; the share is the mean over the liftoffs from FROM s on.
+print the share and the thrust scale at every liftoff; each is the mean over the liftoffs from FROM
+s on.
 Prints one row per speed and then the table as run.yaml writes it (a run that falls before
 SECONDS is reported and left out of the table).
 
@@ -16,11 +18,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import tune
 
-LIFTOFF = re.compile(r'^run-trace liftoff t (\S+) forward (\S+) desired (\S+) share (\S+)$')
+LIFTOFF = re.compile(r'^run-trace liftoff t (\S+) forward (\S+) desired (\S+) share (\S+) thrust (\S+)$')
 
 
 def measure(exe, text, speed, seconds, start):
-    """(speed, seconds run, liftoffs counted, mean forward speed, mean share) of one trial."""
+    """(speed, seconds run, liftoffs counted, mean forward speed, mean share, mean thrust scale) of one trial."""
     tmp = tempfile.mkdtemp(prefix='steady_share_')
     root = tune.make_root(tmp, text)
     shot = os.path.join(tmp, 'shot.yaml')
@@ -30,8 +32,9 @@ def measure(exe, text, speed, seconds, start):
     ran = rows[-1][0] if rows else 0.0
     if sim.returncode == 0: ran = seconds
     late = [r for r in rows if r[0] >= start]
-    if not late: return speed, ran, 0, 0.0, 0.0
-    return speed, ran, len(late), sum(r[1] for r in late) / len(late), sum(r[3] for r in late) / len(late)
+    if not late: return speed, ran, 0, 0.0, 0.0, 0.0
+    mean = lambda k: sum(r[k] for r in late) / len(late)
+    return speed, ran, len(late), mean(1), mean(3), mean(4)
 
 
 def main():
@@ -46,10 +49,10 @@ def main():
     with ThreadPoolExecutor(int(os.environ.get('JOBS', '2'))) as pool:
         results = list(pool.map(lambda v: measure(exe, text, v, seconds, start), speeds))
     table = []
-    for speed, ran, n, forward, share in results:
+    for speed, ran, n, forward, share, thrust in results:
         held = ran >= seconds - 1e-6
         print(f'{speed:g} m/s: ran {ran:.2f} s{"" if held else " (fell)"}, {n} liftoffs from {start:g} s, '
-              f'forward {forward:.3f} m/s, share {share:+.4f} m', flush=True)
+              f'forward {forward:.3f} m/s, share {share:+.4f} m, thrust scale {thrust:.3f}', flush=True)
         if held and n: table.append(f'[{speed:g}, {share:.3f}]')
     print('steady_share: [' + ', '.join(table) + ']')
 

@@ -52,6 +52,8 @@ const std::vector<RunField>& runFields() {
     {"pinned_pacing_above", &RunParameters::pinnedPacingAbove, false},
     {"pinned_until", &RunParameters::pinnedUntil, false},
     {"pinned_acceleration_lean_gain", &RunParameters::pinnedAccelerationLeanGain, false},
+    {"slowdown_share_offset", &RunParameters::slowdownShareOffset, false},
+    {"thrust_scale_steady", &RunParameters::thrustScaleSteady, false},
     {"speed_lead_max", &RunParameters::speedLeadMax, false},
     {"speed_trail_max", &RunParameters::speedTrailMax, false},
     {"acceleration_lean_gain", &RunParameters::accelerationLeanGain, false},
@@ -1044,8 +1046,17 @@ void RunController::update(const SimTK::State& state) {
     // 1.3 s towards the 5.0 set's steady share, and a braking stance lost its flight (round 21).
     if (pinned_ && p_.speedIntegralGain > 0) {
       const double at = forwardSpeedFiltered_ + (pinnedSpeedUp() ? p_.speedupShareLead : 0.0) * (reference - forwardSpeedFiltered_);
-      speedErrorIntegral_ = std::clamp(schedule_.steadyShareAt(at), -p_.speedIntegralLimit, p_.speedIntegralLimit) / p_.speedIntegralGain;
+      const double offset = pinnedSpeedUp() ? 0.0 : p_.slowdownShareOffset;
+      speedErrorIntegral_ = std::clamp(schedule_.steadyShareAt(at) + offset, -p_.speedIntegralLimit, p_.speedIntegralLimit) / p_.speedIntegralGain;
     }
+    // A slow-down from a pinned change brakes with a push-off no stronger than steady running's
+    // at the speed asked for. The thrust scale adapts stance by stance to the liftoff's vertical
+    // speed, and a speed-up to 5 m/s leaves it at its 2.0 limit; steady 3 m/s running holds 0.92.
+    // Arriving at 3 m/s with 1.5-1.6, the runner surged forward after one weak push and fell in
+    // 3 of 4 of round 21's falls (docs/running.md, round 22).
+    slowingFromPinned_ = pacing_ && !pacingUp_ && (slowingFromPinned_ || pinned_);
+    if (slowingFromPinned_ && p_.thrustScaleSteady > 0)
+      thrustScale_ = std::clamp(thrustScale_, p_.thrustScaleMin, std::max(p_.thrustScaleMin, p_.thrustScaleSteady));
     // A paced slow-down: the integral's share of the placement rises at least at
     // descent_integral_rate towards the steady share of the speed asked for now. Steady running
     // holds the share near -0.11 m at 3.5-4.5 m/s and near 0 at 3 m/s; paced at
@@ -1231,8 +1242,8 @@ void RunController::update(const SimTK::State& state) {
         comAtLiftoff_[1] = Vec2(com.position[0], com.position[1]);
         liftoffTimes_[1] = t;
         if (trace_)  // ATHLETICS_RUN_TRACE (tools/tune_run/steady_share.py reads it)
-          std::fprintf(stderr, "run-trace liftoff t %.4f forward %.4f desired %.4f share %.5f\n", t, forwardSpeedFiltered_, desiredSpeed(t),
-                       std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit));
+          std::fprintf(stderr, "run-trace liftoff t %.4f forward %.4f desired %.4f share %.5f thrust %.4f\n", t, forwardSpeedFiltered_, desiredSpeed(t),
+                       std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit), thrustScale_);
         const int leaving = active_;
         active_ = 1 - active_;
         alphaLo_[0] = angle_[legs_[leaving].hipPitch].at(t);

@@ -39,6 +39,11 @@ struct RunParameters {
   double speedupSpeedGain = 0;           // s (0: speed_gain)
   double speedupPlacementMin = -1;       // m (<= -1: off)
   double pinnedAccelerationLeanGain = 0; // acceleration_lean_gain while pinned
+  // A pinned slow-down's share is steady_share's plus slowdown_share_offset (the foot further
+  // forward: braking). From its start until its pacing ends (below pinned_until too), the push-off's
+  // thrust scale is at most thrust_scale_steady, what steady running at the speed asked for holds.
+  double slowdownShareOffset = 0;        // m
+  double thrustScaleSteady = 0;          // (measured per set; 0: no bound)
   double speedLeadMax = 10;          // m/s: while a change of speed is paced, the speed asked for is at most this above the measured one (10: off)
   double speedTrailMax = 10;         // m/s: ... and at most this below it (10: off)
   double accelerationLeanGain = 0;   // × atan(a/g), a the rate of the paced speed asked for: the stance pitch target leans into it
@@ -315,6 +320,7 @@ class RunController : public ActorController {
   bool pacingUp_ = false;             // the paced change's ramp is to a higher speed (governSpeed())
   bool pinned_ = false;               // a pinned change (pinned_pacing_above; update())
   bool pinnedSpeedUp() const { return pinned_ && pacingUp_; }
+  bool slowingFromPinned_ = false;    // a paced slow-down that was pinned, until its pacing ends (update())
   double approachStart_ = -1;         // s, a stop's slow-down to stop_approach_speed began (< 0: none)
   double approachFromSpeed_ = 0;      // m/s, the shot's speed then
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)
