@@ -739,19 +739,25 @@ struct Loader {
       if (found == actor.choreography[i].numbers.end()) continue;
       const double speed = found->second;
       const bool fromStand = before < 0;
-      if (fromStand ? speed > kRunMaxChangingSpeed : speed != before && std::max(speed, before) > kRunMaxChangingSpeed) {
+      // From faster than kRunMaxChangingSpeed only a slow-down to kRunFastSlowDownEnd or below.
+      const bool fromFast = !fromStand && before > kRunMaxChangingSpeed;
+      const double fastest = fromFast ? kRunFastSlowDownEnd : kRunMaxChangingSpeed;  // the fastest this key may ask for
+      if (fromStand ? speed > kRunMaxChangingSpeed : speed != before && speed > fastest) {
         keys[i].fail((fromStand ? "from a stand to " + formatNumber(speed) + " m/s"
                                 : "a change of speed from " + formatNumber(before) + " to " + formatNumber(speed) + " m/s") +
                      " is more than the runner follows; supported: changes of speed within " + formatNumber(kRunMinSpeed) +
-                     "–" + formatNumber(kRunMaxChangingSpeed) + " m/s (faster, up to " + formatNumber(kRunMaxSpeed) +
-                     " m/s, only as a steady run: start.speed and every speed key the same)" + kBeyondLimitsHint);
+                     "–" + formatNumber(kRunMaxChangingSpeed) + " m/s, and slow-downs from up to " + formatNumber(kRunMaxSpeed) +
+                     " m/s to " + formatNumber(kRunFastSlowDownEnd) + " m/s or less (faster than " +
+                     formatNumber(kRunMaxChangingSpeed) + " m/s otherwise only as a steady run: start.speed and every speed key the same)" +
+                     kBeyondLimitsHint);
       }
       if (!fromStand && std::abs(speed - before) > kRunMaxSpeedChange + 1e-9) {
+        const double lowest = std::max(kRunMinSpeed, before - kRunMaxSpeedChange);
+        const double highest = std::min(fastest, before + kRunMaxSpeedChange);
         keys[i].fail("a change of speed from " + formatNumber(before) + " to " + formatNumber(speed) +
                      " m/s in one key is more than the runner follows; supported: at most " +
                      formatNumber(kRunMaxSpeedChange) + " m/s per key (here " +
-                     formatNumber(std::max(kRunMinSpeed, before - kRunMaxSpeedChange)) + "–" +
-                     formatNumber(std::min(kRunMaxChangingSpeed, before + kRunMaxSpeedChange)) +
+                     (highest > lowest ? formatNumber(lowest) + "–" + formatNumber(highest) : formatNumber(lowest)) +
                      " m/s; a larger change as several keys, each reached before the next)" + kBeyondLimitsHint);
       }
       before = speed;

@@ -513,7 +513,8 @@ TEST_F(ShotTest, RunSpeedHeadingAndStartSpeedAreRead) {
 }
 
 TEST_F(ShotTest, RunSpeedChangesBeyondWhatTheRunnerFollowsAreRejected) {
-  // kRunMaxSpeedChange (1 m/s per key) and kRunMaxChangingSpeed (4.5 m/s), measured (shot.hpp).
+  // kRunMaxSpeedChange (1 m/s per key), kRunMaxChangingSpeed (4.5 m/s) and kRunFastSlowDownEnd
+  // (4 m/s: the end of a slow-down from faster than 4.5), measured (shot.hpp).
   const auto run = [&](const std::string& start, const std::string& key0, const std::string& key1) {
     std::string text = runShot(key0, key1);
     if (!start.empty()) text.replace(text.find("    choreography:"), 17, "    start: {speed: " + start + "}\n    choreography:");
@@ -523,11 +524,19 @@ TEST_F(ShotTest, RunSpeedChangesBeyondWhatTheRunnerFollowsAreRejected) {
   EXPECT_NO_THROW(load(run("4.5", "{time: 0, speed: 4.5}", "{time: 1, speed: 3.5, ramp: 2}")));
   EXPECT_NO_THROW(load(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 5, heading: 20}")));  // steady 5 m/s
   EXPECT_NO_THROW(load(run("0", "{time: 0, speed: 4}", "{time: 1, speed: 3, ramp: 2}")));     // from a stand to 4
+  EXPECT_NO_THROW(load(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 4, ramp: 2}")));     // a slow-down from 5
+  EXPECT_NO_THROW(load(run("4.75", "{time: 0, speed: 4.75}", "{time: 1, speed: 3.75, ramp: 2}")));
   expectError(run("3", "{time: 0, speed: 3}", "{time: 1, speed: 5, ramp: 2}"), 11, 9, "actors[0].choreography[1]",
               "a change of speed from 3 to 5 m/s is more than the runner follows; supported: changes of speed within "
-              "2.5–4.5 m/s (faster, up to 5 m/s, only as a steady run: start.speed and every speed key the same)");
+              "2.5–4.5 m/s, and slow-downs from up to 5 m/s to 4 m/s or less (faster than 4.5 m/s otherwise only as a "
+              "steady run: start.speed and every speed key the same)");
   expectError(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 4.5}"), 11, 9, "actors[0].choreography[1]",
               "a change of speed from 5 to 4.5 m/s is more than the runner follows");
+  expectError(run("4", "{time: 0, speed: 4}", "{time: 1, speed: 4.75}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 4 to 4.75 m/s is more than the runner follows");  // a speed-up above 4.5
+  expectError(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 3.5}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 5 to 3.5 m/s in one key is more than the runner follows; supported: at most 1 m/s "
+              "per key (here 4 m/s; a larger change as several keys, each reached before the next)");
   expectError(run("3", "{time: 0, speed: 3}", "{time: 1, speed: 4.5}"), 11, 9, "actors[0].choreography[1]",
               "a change of speed from 3 to 4.5 m/s in one key is more than the runner follows; supported: at most 1 m/s "
               "per key (here 2.5–4 m/s; a larger change as several keys, each reached before the next)");
