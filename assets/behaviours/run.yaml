@@ -50,7 +50,7 @@ run:
   pinned_until: 4.0              # m/s
   speedup_share_lead: 0.5        # 0-1
   speedup_speed_gain: 0.08       # s (0: speed_gain)
-  speedup_placement_min: -0.03   # m (<= -1: off)
+  speedup_placement_min: -0.03   # m (<= -1: off); by_speed: the set's at the speed the speed-up starts from
   pinned_acceleration_lean_gain: 0.25
   # A pinned slow-down's share is steady_share's + slowdown_share_offset (braking), and from its
   # start until its pacing ends the thrust scale is at most thrust_scale_steady (by_speed: what
@@ -216,6 +216,7 @@ by_speed:
   - speed: 3.0                 # the base set
   - speed: 4.0
     thrust_scale_steady: 1.40      # round 22: measured
+    speedup_placement_min: 0.04    # round 22: 4 -> 5 m/s held 4 of 4 nudges (-0.03: 0 of 3; 0.02: 1 of 3; 0.06: 4 of 4)
     thrust_energy_gain_deg: 30   # round 19 by hand: with thrust_vz_gain_deg 15, 3 -> 4 -> 3 m/s reaches 4 m/s at 4 of 4 nudges (0: 2 of 4; docs/running.md)
     thrust_vz_gain_deg: 15
     speed_integral_steady: -0.111  # round 19: measured, as the base set's
@@ -254,6 +255,7 @@ by_speed:
     lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
     thrust_scale_steady: 2.0       # round 22: measured (thrust_scale_max)
+    speedup_placement_min: 0.04    # as the 4.0 set's (a speed-up from 4-5 m/s)
     speed_integral_steady: 0.002   # round 19: measured, as the base set's
     speed_integral_gain: 0.157831
     speed_integral_limit: 0.151724

@@ -258,16 +258,16 @@ TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
 }
 
 // A change of speed beyond check's limits (shot.hpp): a running start at `from` m/s, a key at
-// 1 s ramping to `to` over 2 s; returns the mean forward speed from `meanFrom` s to the end.
-double meanSpeedAfterAChange(const char* name, double seconds, double from, double to, double meanFrom) {
+// `keyTime` s ramping to `to` over 2 s; returns the mean forward speed from `meanFrom` s to the end.
+double meanSpeedAfterAChange(const char* name, double seconds, double from, double to, double keyTime, double meanFrom) {
   char actor[256];
   std::snprintf(actor, sizeof actor,
                 "    start: {speed: %g}\n"
                 "    beyond_limits: true\n"
                 "    choreography:\n"
                 "      - {time: 0, speed: %g, ramp: 0}\n"
-                "      - {time: 1, speed: %g, ramp: 2}\n",
-                from, from, to);
+                "      - {time: %g, speed: %g, ramp: 2}\n",
+                from, from, keyTime, to);
   const Shot shot = run_testing::runShot(name, seconds, actor);
   SimConfig config;
   config.projectRoot = ATHLETICS_SOURCE_DIR;
@@ -285,9 +285,19 @@ double meanSpeedAfterAChange(const char* name, double seconds, double from, doub
 // 0.03 m: the runner gets to 5 m/s (mean over 4-7 s 5.017 m/s). Unpinned (pinned_pacing_above
 // 10) the integral winds to its limit, the feet land behind the COM and he falls forward at 3.4 s.
 TEST(RunSpeedChange, APinnedSpeedUpGetsToFiveMetresPerSecond) {
-  const double mean = meanSpeedAfterAChange("run_speed_up_to_5", 7.0, 3.0, 5.0, 4.0);
+  const double mean = meanSpeedAfterAChange("run_speed_up_to_5", 7.0, 3.0, 5.0, 1.0, 4.0);
   std::printf("[ speed-up ] 3 -> 5 m/s: mean %.3f m/s over 4-7 s\n", mean);
   EXPECT_NEAR(mean, 5.0, 0.05 * 5.0);
+}
+
+// A pinned speed-up from 4 m/s (round 22), a key at 4 s: the 4.0 set's speedup_placement_min
+// keeps the foot landing at least 0.04 m ahead of the hip: mean 5.013 m/s over 9-12 s. With the
+// 3 m/s gait's -0.03 m the 4 m/s gait, pitched 15° forward, falls forward at 7.30 s. (With the
+// key at 1 or 2 s, in the running start's first seconds, 5 and 6 of 8 nudges hold: round 22.)
+TEST(RunSpeedChange, APinnedSpeedUpFromFourGetsToFive) {
+  const double mean = meanSpeedAfterAChange("run_speed_up_from_4", 12.0, 4.0, 5.0, 4.0, 9.0);
+  std::printf("[ speed-up ] 4 -> 5 m/s: mean %.3f m/s over 9-12 s\n", mean);
+  EXPECT_NEAR(mean, 5.0, 0.03 * 5.0);
 }
 
 // A pinned slow-down (round 22): from 5 to 4 m/s. The share is steady_share's +
@@ -295,7 +305,7 @@ TEST(RunSpeedChange, APinnedSpeedUpGetsToFiveMetresPerSecond) {
 // 4.015 m/s over the last 3 s. Without them (both 0) the share pinned to the steady one of the
 // measured speed has nothing to brake with: 4.302 m/s, and it fails.
 TEST(RunSpeedChange, APinnedSlowDownFromFiveComesDownToFour) {
-  const double mean = meanSpeedAfterAChange("run_slow_down_from_5", 12.0, 5.0, 4.0, 9.0);
+  const double mean = meanSpeedAfterAChange("run_slow_down_from_5", 12.0, 5.0, 4.0, 1.0, 9.0);
   std::printf("[ slow-down ] 5 -> 4 m/s: mean %.3f m/s over 9-12 s\n", mean);
   EXPECT_NEAR(mean, 4.0, 0.03 * 4.0);
 }

@@ -791,8 +791,10 @@ void RunController::computeTargets(const SimTK::State& state) {
     // foot placed behind the hip; from about 0.1 m behind it the body pitches over the stance
     // foot, the flight collapses and the runner falls forward while "accelerating" (3 -> 5 m/s
     // traced: round 21). So in a pinned speed-up the foot lands no further back than
-    // speedup_placement_min.
-    if (pinnedSpeedUp()) hh[0] = std::max(hh[0], p_.speedupPlacementMin);
+    // speedup_placement_min, that of the gait the speed-up starts from: the 4 m/s gait, pitched
+    // 15° forward (3 m/s: 10°), fell the same way from 0.03 m behind and holds from 0.04 m ahead,
+    // where the 3 m/s gait does not accelerate at all (round 22).
+    if (pinnedSpeedUp()) hh[0] = std::max(hh[0], speedupPlacementMin_);
     // The stop's walking steps begin: the heel to the capture point (capturePlacement).
     if (stopping_ && Vec2(velocity[0], velocity[1]).norm() < p_.stopFinalSpeed) hh[0] = capturePlacement(velocity[0], com.position[2]);
     // A stopping runner's steps are narrower: each stance off the COM's line pushes it sideways,
@@ -1025,8 +1027,10 @@ void RunController::update(const SimTK::State& state) {
       lastReference_ = reference;
     }
     // A paced change while the speed asked for is above pinned_pacing_above is "pinned" (below).
+    const bool wasPinnedSpeedUp = pinnedSpeedUp();
     pinned_ = pacing_ && !schedule_.steadyShare.empty() &&
               (reference > schedule_.base.pinnedPacingAbove || (pinned_ && reference > schedule_.base.pinnedUntil));
+    if (pinnedSpeedUp() && !wasPinnedSpeedUp) speedupPlacementMin_ = schedule_.at(forwardSpeedFiltered_).speedupPlacementMin;
     accelerationLean_ = pacing_ ? (pinned_ ? p_.pinnedAccelerationLeanGain : p_.accelerationLeanGain) * accelerationLean(referenceRate_) : 0.0;
     // While a change of speed is paced, a change of the speed integral's gain between the
     // by_speed sets rescales the integral so that its share of the placement (gain × integral,

@@ -37,7 +37,7 @@ struct RunParameters {
   double pinnedUntil = 10;               // m/s: once pinned, a change stays pinned until the speed asked for is below this
   double speedupShareLead = 0;           // 0-1: a pinned speed-up's share is steady_share's this far from the measured speed to the asked
   double speedupSpeedGain = 0;           // s (0: speed_gain)
-  double speedupPlacementMin = -1;       // m (<= -1: off)
+  double speedupPlacementMin = -1;       // m (<= -1: off); the set's at the speed a pinned speed-up starts from
   double pinnedAccelerationLeanGain = 0; // acceleration_lean_gain while pinned
   // A pinned slow-down's share is steady_share's plus slowdown_share_offset (the foot further
   // forward: braking). From its start until its pacing ends (below pinned_until too), the push-off's
@@ -320,6 +320,7 @@ class RunController : public ActorController {
   bool pacingUp_ = false;             // the paced change's ramp is to a higher speed (governSpeed())
   bool pinned_ = false;               // a pinned change (pinned_pacing_above; update())
   bool pinnedSpeedUp() const { return pinned_ && pacingUp_; }
+  double speedupPlacementMin_ = -1;   // a pinned speed-up's speedup_placement_min: the set's at its start's speed
   bool slowingFromPinned_ = false;    // a paced slow-down that was pinned, until its pacing ends (update())
   double approachStart_ = -1;         // s, a stop's slow-down to stop_approach_speed began (< 0: none)
   double approachFromSpeed_ = 0;      // m/s, the shot's speed then
