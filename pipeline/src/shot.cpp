@@ -739,15 +739,18 @@ struct Loader {
       if (found == actor.choreography[i].numbers.end()) continue;
       const double speed = found->second;
       const bool fromStand = before < 0;
-      // From faster than kRunMaxChangingSpeed only a slow-down to kRunFastSlowDownEnd or below.
-      const bool fromFast = !fromStand && before > kRunMaxChangingSpeed;
-      const double fastest = fromFast ? kRunFastSlowDownEnd : kRunMaxChangingSpeed;  // the fastest this key may ask for
-      if (fromStand ? speed > kRunMaxChangingSpeed : speed != before && speed > fastest) {
+      // Above kRunMaxChangingSpeed only changes whose other end is kRunFastChangeOtherEnd or below:
+      // the fastest speed this key may ask for (other than the one before, a steady run).
+      const double fastest = fromStand                             ? kRunMaxChangingSpeed
+                             : before > kRunMaxChangingSpeed      ? kRunFastChangeOtherEnd
+                             : before <= kRunFastChangeOtherEnd   ? kRunMaxSpeed
+                                                                  : kRunMaxChangingSpeed;
+      if (speed != before && speed > fastest) {
         keys[i].fail((fromStand ? "from a stand to " + formatNumber(speed) + " m/s"
                                 : "a change of speed from " + formatNumber(before) + " to " + formatNumber(speed) + " m/s") +
                      " is more than the runner follows; supported: changes of speed within " + formatNumber(kRunMinSpeed) +
-                     "–" + formatNumber(kRunMaxChangingSpeed) + " m/s, and slow-downs from up to " + formatNumber(kRunMaxSpeed) +
-                     " m/s to " + formatNumber(kRunFastSlowDownEnd) + " m/s or less (faster than " +
+                     "–" + formatNumber(kRunMaxChangingSpeed) + " m/s, and between " + formatNumber(kRunFastChangeOtherEnd) +
+                     " m/s or less and up to " + formatNumber(kRunMaxSpeed) + " m/s (faster than " +
                      formatNumber(kRunMaxChangingSpeed) + " m/s otherwise only as a steady run: start.speed and every speed key the same)" +
                      kBeyondLimitsHint);
       }

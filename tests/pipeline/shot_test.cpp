@@ -513,8 +513,8 @@ TEST_F(ShotTest, RunSpeedHeadingAndStartSpeedAreRead) {
 }
 
 TEST_F(ShotTest, RunSpeedChangesBeyondWhatTheRunnerFollowsAreRejected) {
-  // kRunMaxSpeedChange (1 m/s per key), kRunMaxChangingSpeed (4.5 m/s) and kRunFastSlowDownEnd
-  // (4 m/s: the end of a slow-down from faster than 4.5), measured (shot.hpp).
+  // kRunMaxSpeedChange (1 m/s per key), kRunMaxChangingSpeed (4.5 m/s) and kRunFastChangeOtherEnd
+  // (4 m/s: the other end of a change to or from faster than 4.5), measured (shot.hpp).
   const auto run = [&](const std::string& start, const std::string& key0, const std::string& key1) {
     std::string text = runShot(key0, key1);
     if (!start.empty()) text.replace(text.find("    choreography:"), 17, "    start: {speed: " + start + "}\n    choreography:");
@@ -526,14 +526,19 @@ TEST_F(ShotTest, RunSpeedChangesBeyondWhatTheRunnerFollowsAreRejected) {
   EXPECT_NO_THROW(load(run("0", "{time: 0, speed: 4}", "{time: 1, speed: 3, ramp: 2}")));     // from a stand to 4
   EXPECT_NO_THROW(load(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 4, ramp: 2}")));     // a slow-down from 5
   EXPECT_NO_THROW(load(run("4.75", "{time: 0, speed: 4.75}", "{time: 1, speed: 3.75, ramp: 2}")));
-  expectError(run("3", "{time: 0, speed: 3}", "{time: 1, speed: 5, ramp: 2}"), 11, 9, "actors[0].choreography[1]",
-              "a change of speed from 3 to 5 m/s is more than the runner follows; supported: changes of speed within "
-              "2.5–4.5 m/s, and slow-downs from up to 5 m/s to 4 m/s or less (faster than 4.5 m/s otherwise only as a "
+  EXPECT_NO_THROW(load(run("4", "{time: 0, speed: 4}", "{time: 1, speed: 5, ramp: 2}")));        // a speed-up from 4
+  EXPECT_NO_THROW(load(run("3.75", "{time: 0, speed: 3.75}", "{time: 1, speed: 4.75, ramp: 2}")));
+  expectError(run("4.5", "{time: 0, speed: 4.5}", "{time: 1, speed: 5, ramp: 2}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 4.5 to 5 m/s is more than the runner follows; supported: changes of speed within "
+              "2.5–4.5 m/s, and between 4 m/s or less and up to 5 m/s (faster than 4.5 m/s otherwise only as a "
               "steady run: start.speed and every speed key the same)");
+  expectError(run("3", "{time: 0, speed: 3}", "{time: 1, speed: 5, ramp: 2}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 3 to 5 m/s in one key is more than the runner follows; supported: at most 1 m/s "
+              "per key (here 2.5–4 m/s;");
   expectError(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 4.5}"), 11, 9, "actors[0].choreography[1]",
               "a change of speed from 5 to 4.5 m/s is more than the runner follows");
-  expectError(run("4", "{time: 0, speed: 4}", "{time: 1, speed: 4.75}"), 11, 9, "actors[0].choreography[1]",
-              "a change of speed from 4 to 4.75 m/s is more than the runner follows");  // a speed-up above 4.5
+  expectError(run("4.25", "{time: 0, speed: 4.25}", "{time: 1, speed: 4.75}"), 11, 9, "actors[0].choreography[1]",
+              "a change of speed from 4.25 to 4.75 m/s is more than the runner follows");  // from above 4 to above 4.5
   expectError(run("5", "{time: 0, speed: 5}", "{time: 1, speed: 3.5}"), 11, 9, "actors[0].choreography[1]",
               "a change of speed from 5 to 3.5 m/s in one key is more than the runner follows; supported: at most 1 m/s "
               "per key (here 4 m/s; a larger change as several keys, each reached before the next)");

@@ -82,8 +82,9 @@ double meanOverLast(const SimRecording& run, double seconds) {
 }
 
 // 3 m/s, up to `top` over 2 s from 4 s, back to 3 over 2 s from 10 s. athletics check rejects
-// changes to or from above kRunMaxChangingSpeed (4.5 m/s), the run controller's measured
-// capability (shot.hpp), not the goal: a faster `top` is asked for with beyond_limits,
+// changes to or from above kRunMaxChangingSpeed (4.5 m/s) unless their other end is 4 m/s or
+// less, and more than 1 m/s per key: the run controller's measured capability (shot.hpp), not
+// the goal. A `top` above 4.5 m/s is asked for with beyond_limits,
 // to go on measuring the controller beyond the limit, as the turn above does.
 Shot speedChangeShot(const std::string& name, double seconds, double top) {
   char keys[256];

@@ -75,11 +75,12 @@ constexpr double kRunMaxPathSpeed = 4.5;  // m/s
 // start at 5 m/s (8 nudges, 16-22 s) 5 -> 4 holds 8 of 8 and ends within 3 % (3.84-4.02 m/s),
 // 4.75 -> 3.75 8 of 8 (3.54-3.68), 5 -> 3 8 of 8 (2.79-2.99); but 5 -> 4.5 ends 12 % low at 2 of 8
 // (the pin ends at 4 m/s, run.yaml pinned_until). 4 -> 5 holds 8 of 8 with its key 4 s into a
-// running start but 5-6 of 8 in its first 2 s, and 4.5 -> 5 5 of 8. So a slow-down may start
-// above 4.5 m/s (up to 5) if it ends at kRunFastSlowDownEnd or below; nothing else may.
+// running start (5-6 of 8 in its first 2 s; steady 5 m/s from a running start holds 6 of 8 for
+// 20 s), 3.75 -> 4.75 8 of 8, but 4.5 -> 5 5 of 8. So a change to or from faster than 4.5 m/s
+// (up to 5) has its other end at kRunFastChangeOtherEnd or below; nothing else goes above 4.5.
 constexpr double kRunMaxSpeedChange = 1.0;    // m/s per speed key
 constexpr double kRunMaxChangingSpeed = 4.5;  // m/s, the fastest speed a change may start or end at, but:
-constexpr double kRunFastSlowDownEnd = 4.0;   // m/s: a slow-down from faster than 4.5 m/s ends at or below this
+constexpr double kRunFastChangeOtherEnd = 4.0;  // m/s: a change to or from faster than 4.5 m/s starts or ends at or below this
 // How far start.position may be from a path's first point: the runner's pelvis starts up to
 // this far off the path and steers onto it.
 constexpr double kRunPathStartTolerance = 0.5;   // m
