@@ -25,7 +25,8 @@ const char* kInspectUsage =
     "model, behaviour, mass, bodies, joints, contacts, the states visited and the time in each.\n"
     "\n"
     "options:\n"
-    "  --channels                 list every channel with its shape and units\n"
+    "  --channels                 list every channel with its shape and units (and, for the\n"
+    "                             controller's own signals, what each one is)\n"
     "  --events                   list the controller state transitions\n"
     "  --json                     the summary as JSON\n"
     "  --csv CHANNEL... [-o FILE] the channels' samples as CSV (stdout, or FILE written atomically)\n"
@@ -297,7 +298,9 @@ std::string shape(const SimChannel& channel, size_t samples) {
 void printChannels(const SimRecording& recording) {
   const size_t n = recording.time.size();
   for (const SimChannel& channel : listSimChannels(recording)) {
-    std::printf("%s %s %s\n", channel.path.c_str(), shape(channel, n).c_str(), channel.units.c_str());
+    // A controller signal says what it is after its units: "# the speed aimed for".
+    std::printf("%s %s %s%s%s\n", channel.path.c_str(), shape(channel, n).c_str(), channel.units.c_str(),
+                channel.description.empty() ? "" : "  # ", channel.description.c_str());
     if (!channel.ints) continue;
     const std::string stateSuffix = "/state";
     // The events table sits beside the state it indexes.

@@ -104,6 +104,11 @@ void addActorChannels(std::vector<SimChannel>& out, const ActorTrack& actor) {
     addChannel(out, group + "position", "m", kXyz, contact.position);
     addChannel(out, group + "force", "N", kXyz, contact.force);
   }
+  for (const SignalTrack& signal : actor.signals) {
+    addChannel(out, base + "controller/" + signal.name, signal.units.c_str(), kScalar, signal.values);
+    out.back().scalar = true;
+    out.back().description = signal.description;
+  }
 }
 
 // --- writing -------------------------------------------------------------------------------
@@ -294,6 +299,10 @@ void writeChannel(GroupMaker& groups, const SimChannel& channel, const SimRecord
   if (channel.doubles) {
     writeDataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows, columns, channel.scalar,
                  sizeof(double), channel.doubles->data(), channel.units.c_str());
+    if (!channel.description.empty()) {
+      Handle dataset(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "reopening " + channel.path);
+      writeStringAttribute(dataset, "description", channel.description);
+    }
     return;
   }
   writeDataset(parent, name, H5T_STD_I32LE, H5T_NATIVE_INT32, rows, columns, true, sizeof(int32_t),
@@ -510,6 +519,11 @@ ActorTrack readActorSkeleton(hid_t file, const std::string& name) {
     Handle group = openGroup(file, base + "/contacts/" + contactName);
     actor.contacts.push_back({contactName, readStringAttribute(group, "body"), {}, {}});
   }
+  if (H5Lexists(file, (base + "/controller").c_str(), H5P_DEFAULT) > 0)
+    for (const std::string& signalName : memberNames(file, base + "/controller")) {
+      Handle dataset = openDataset(file, base + "/controller/" + signalName);
+      actor.signals.push_back({signalName, readStringAttribute(dataset, "units"), readStringAttribute(dataset, "description"), {}});
+    }
   return actor;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "athletics/errors.hpp"
 #include "athletics/hash.hpp"
@@ -60,6 +61,8 @@ class Recorder {
       }
       for (const sim::ContactHandle& contact : actor.contacts)
         track.contacts.push_back({contact.name, actor.description.segments[contact.segment].name, {}, {}});
+      for (const sim::ActorController::Signal& signal : actor.controller->signals())
+        track.signals.push_back({signal.name, signal.units, signal.description, {}});
       recording.actors.push_back(std::move(track));
     }
   }
@@ -107,6 +110,11 @@ class Recorder {
         }
       }
       track.state.push_back(actor.controller->stateMachine().current());
+      actor.controller->sampleSignals(state, signalValues_);
+      if (signalValues_.size() != track.signals.size())
+        throw std::logic_error(actor.actor->name + ": the controller sampled " + std::to_string(signalValues_.size()) +
+                               " signals, it names " + std::to_string(track.signals.size()));
+      for (std::size_t k = 0; k < signalValues_.size(); ++k) track.signals[k].values.push_back(signalValues_[k]);
     }
   }
 
@@ -121,6 +129,7 @@ class Recorder {
   std::vector<Vec3> contactForces_;
   std::vector<double> torques_;
   std::vector<sim::ServoCommand> commands_;
+  std::vector<double> signalValues_;
 };
 
 std::string describeControllerStates(const ShotSystem& shot) {

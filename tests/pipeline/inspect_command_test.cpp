@@ -48,6 +48,7 @@ class InspectCommand : public ::testing::Test {
     anna.stateNames = {"stand", "flight"};
     anna.events = {{0.3, "stand", "flight"}};
     anna.bodies = {{"pelvis", {}, {}}};
+    anna.signals = {{"desired_speed", "m/s", "the speed aimed for", {}}};
     JointTrack knee{"knee_l", 1, {"knee_l_flex"}, {}, {}, {}};
     JointTrack hip{"hip_l", 3, {"hip_l_roll", "hip_l_pitch", "hip_l_yaw"}, {}, {}, {}};
     for (int i = 0; i < 6; ++i) {
@@ -57,6 +58,7 @@ class InspectCommand : public ::testing::Test {
       for (double v : {0.0, 0.0, 0.0, 1.0}) anna.bodies[0].orientation.push_back(v);
       for (double v : {0.0, 0.0, 1.0}) anna.bodies[0].position.push_back(v);
       knee.angle.push_back(0.5 * i);
+      anna.signals[0].values.push_back(3.0 + 0.1 * i);
       for (double v : {0.1, 0.2 * i, 0.3}) hip.angle.push_back(v);
     }
     for (std::vector<double>* channel : {&anna.comVelocity, &anna.comAcceleration, &anna.angularMomentum,
@@ -94,6 +96,7 @@ TEST_F(InspectCommand, ChannelsListShapesAndUnits) {
   EXPECT_NE(run.out.find("actors/anna/joints/knee_l/angle [6,1] rad\n"), std::string::npos);
   EXPECT_NE(run.out.find("actors/anna/bodies/pelvis/orientation [6,4] 1\n"), std::string::npos);
   EXPECT_NE(run.out.find("time [6] s\n"), std::string::npos);
+  EXPECT_NE(run.out.find("actors/anna/controller/desired_speed [6] m/s  # the speed aimed for\n"), std::string::npos) << run.out;
 }
 
 TEST_F(InspectCommand, EventsAreListed) {

@@ -71,6 +71,9 @@ SimRecording recording(size_t n) {
   rec.actors = {actor("anna", n, 0), actor("ben", n, 100)};
   // The events of the second actor use longer names than the first: string widths differ.
   rec.actors[1].events = {{0.75, "stand", "balance_recovery"}};
+  // Controller signals on the first actor only (a behaviour may record none).
+  rec.actors[0].signals = {{"desired_speed", "m/s", "the speed aimed for", ramp(n, 20)},
+                           {"active_leg", "1", "0 left, 1 right", ramp(n, 21)}};
   return rec;
 }
 
@@ -85,6 +88,7 @@ void expectSameTracks(const SimRecording& a, const SimRecording& b) {
     EXPECT_EQ(left[c].path, right[c].path);
     EXPECT_EQ(left[c].units, right[c].units);
     EXPECT_EQ(left[c].components, right[c].components);
+    EXPECT_EQ(left[c].description, right[c].description);
     if (left[c].doubles) {
       EXPECT_EQ(*left[c].doubles, *right[c].doubles) << left[c].path;
     } else {
@@ -121,6 +125,12 @@ void expectSameRecording(const SimRecording& a, const SimRecording& b) {
     }
     ASSERT_EQ(x.contacts.size(), y.contacts.size());
     for (size_t k = 0; k < x.contacts.size(); ++k) EXPECT_EQ(x.contacts[k].body, y.contacts[k].body);
+    ASSERT_EQ(x.signals.size(), y.signals.size());
+    for (size_t k = 0; k < x.signals.size(); ++k) {
+      EXPECT_EQ(x.signals[k].name, y.signals[k].name);
+      EXPECT_EQ(x.signals[k].units, y.signals[k].units);
+      EXPECT_EQ(x.signals[k].description, y.signals[k].description);
+    }
   }
   expectSameTracks(a, b);
 }
@@ -135,6 +145,10 @@ TEST(SimCache, RoundTripKeepsEverythingInOrder) {
   EXPECT_EQ(back.actors[1].name, "ben");
   EXPECT_EQ(back.actors[0].joints[0].name, "knee_l");  // creation order, not alphabetical
   EXPECT_EQ(back.actors[0].bodies[1].name, "thigh_l");
+  ASSERT_EQ(back.actors[0].signals.size(), 2u);
+  EXPECT_EQ(back.actors[0].signals[1].name, "active_leg");  // the controller's order
+  EXPECT_EQ(back.actors[0].signals[0].description, "the speed aimed for");
+  EXPECT_TRUE(back.actors[1].signals.empty());
   EXPECT_TRUE(verifySimCache(path));
   // No temporary file is left beside the target.
   size_t files = 0;

@@ -245,16 +245,44 @@ FromFourMetresPerSecond runFromFourMetresPerSecond(const std::string& name, cons
   return run;
 }
 
+// A controller signal of the recording (actors/NAME/controller/SIGNAL in the cache) at the
+// first sample at or after `time`.
+double signalAt(const SimRecording& recording, const std::string& name, double time) {
+  const ActorTrack& actor = recording.actors.at(0);
+  for (const SignalTrack& signal : actor.signals) {
+    if (signal.name != name) continue;
+    for (std::size_t i = 0; i < recording.time.size(); ++i)
+      if (recording.time[i] >= time - 1e-9) return signal.values.at(i);
+    ADD_FAILURE() << "no sample at " << time << " s";
+    return NAN;
+  }
+  ADD_FAILURE() << "no controller signal '" << name << "'";
+  return NAN;
+}
+
 // A paced slow-down brakes as the runner slows: the speed integral's share rises at
 // descent_integral_rate (0.05 m/s) towards the steady share of the speed asked for now (round 19).
 // 4 -> 3 m/s (a key at 2 s, 1 s ramp): the mean forward speed over 6-7 s is 3.36 m/s. With the
 // rate off (0) the runner is at 4.16 m/s there: the integral climbs the 0.1 m to the 3 m/s
 // share at 0.01 m/s.
 TEST(RunSpeedChange, APacedSlowDownBrakesAsTheRunnerSlows) {
-  const double mean = runFromFourMetresPerSecond("run_slow_down", "      - {time: 2, speed: 3.0, ramp: 1}\n").meanOverLastSecond;
+  const FromFourMetresPerSecond run = runFromFourMetresPerSecond("run_slow_down", "      - {time: 2, speed: 3.0, ramp: 1}\n");
+  const double mean = run.meanOverLastSecond;
   std::printf("[ slow     ] 4 -> 3 m/s: mean %.3f m/s over 6-7 s\n", mean);
   EXPECT_LT(mean, 3.7);
   EXPECT_GT(mean, 2.9);  // slowing, not falling back below the speed asked for
+  // The cache shows what the controller did: the shot's ramp, and the change paced, the speed
+  // aimed for held between the measured one and the request.
+  const SimRecording& recording = run.recording;
+  EXPECT_DOUBLE_EQ(signalAt(recording, "requested_speed", 1.0), 4.0);
+  EXPECT_NEAR(signalAt(recording, "requested_speed", 2.5), 3.5, 1e-9);
+  EXPECT_DOUBLE_EQ(signalAt(recording, "requested_speed", 4.0), 3.0);
+  EXPECT_EQ(signalAt(recording, "pacing", 1.0), 0.0);
+  EXPECT_EQ(signalAt(recording, "pacing", 3.0), 1.0);
+  const double desired = signalAt(recording, "desired_speed", 3.0), measured = signalAt(recording, "forward_speed", 3.0);
+  EXPECT_GE(desired, 3.0 - 1e-9);
+  EXPECT_LT(desired, measured);  // braking: aimed below the measured speed
+  EXPECT_EQ(signalAt(recording, "stop_phase", 6.0), 0.0);
 }
 
 // A change of speed beyond check's limits (shot.hpp): a running start at `from` m/s, a key at
@@ -323,6 +351,11 @@ TEST(RunStop, FromFourMetresPerSecondFirstSlowsToTheApproachSpeed) {
   EXPECT_LT(run.meanOverLastSecond, 3.7);  // slowing towards the approach speed
   EXPECT_GT(run.meanOverLastSecond, 2.8);  // but not braking into the stop yet
   EXPECT_GE(flights, 2);                   // running, not stopped
+  // The stop's phase and the approach speed it asks for, as the cache records them.
+  EXPECT_EQ(signalAt(run.recording, "stop_phase", 0.5), 0.0);
+  EXPECT_EQ(signalAt(run.recording, "stop_phase", 6.5), 1.0);  // slowing to the approach speed
+  EXPECT_DOUBLE_EQ(signalAt(run.recording, "requested_speed", 0.5), 4.0);
+  EXPECT_DOUBLE_EQ(signalAt(run.recording, "requested_speed", 2.0), 3.0);
 }
 
 // The standing start (start.speed 0): the stand behaviour leans the body forward ('start'),

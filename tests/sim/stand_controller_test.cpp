@@ -237,6 +237,24 @@ TEST(StandController, QuietStandingHoldsForTenSeconds) {
   std::printf("[ quiet    ] max COM speed after 1 s %.4f m/s; COM wander 1-10 s %.1f mm\n", speed, 1000 * wander);
   EXPECT_LT(speed, kStillSpeed);
   EXPECT_LT(wander, 0.03);
+  // The controller's own view, as the cache records it (actors/woman/controller/): the capture
+  // point stays inside the feet, and the COM near its target over them.
+  const auto signal = [&](const std::string& name) -> const SignalTrack* {
+    for (const SignalTrack& track : actor.signals)
+      if (track.name == name) return &track;
+    ADD_FAILURE() << "no controller signal '" << name << "'";
+    return nullptr;
+  };
+  const SignalTrack *margin = signal("capture_margin"), *forward = signal("com_error_forward");
+  ASSERT_TRUE(margin && forward);
+  EXPECT_EQ(margin->units, "m");
+  double leastMargin = SimTK::Infinity, largestError = 0;
+  for (std::size_t i = sampleAt(run.recording, 1.0); i < run.recording.time.size(); ++i) {
+    leastMargin = std::min(leastMargin, margin->values[i]);
+    largestError = std::max(largestError, std::abs(forward->values[i]));
+  }
+  EXPECT_GT(leastMargin, 0.0);
+  EXPECT_LT(largestError, 0.03);
 }
 
 TEST(StandController, TheManStandsFiveSeconds) {

@@ -11,7 +11,8 @@
 namespace athletics {
 
 // Bumped whenever the layout changes; a cache with another version is rebuilt, never read.
-constexpr int kSimCacheFormatVersion = 1;
+// 2: actors/NAME/controller/, the behaviour controller's own signals (SignalTrack).
+constexpr int kSimCacheFormatVersion = 2;
 
 struct BodyTrack {
   std::string name;
@@ -36,6 +37,16 @@ struct ContactTrack {
   std::vector<double> force;        // [n,3] N, ground on body, world frame
 };
 
+// One of the behaviour controller's own signals, sampled with the motion: what it aimed for
+// (the desired speed, heading, lean) and what it adapted as it went (the speed integral, the
+// push-off's thrust scale), so that a cache shows why the athlete moved as it did, not only how.
+struct SignalTrack {
+  std::string name;                 // e.g. "desired_speed"
+  std::string units;                // e.g. "m/s"; "1" for a ratio, an index or a flag
+  std::string description;          // one line, stored as the dataset's `description` attribute
+  std::vector<double> values;       // [n]
+};
+
 struct StateEvent {
   double time = 0;                  // s
   std::string from, to;             // controller state names
@@ -58,6 +69,7 @@ struct ActorTrack {
   std::vector<BodyTrack> bodies;
   std::vector<JointTrack> joints;
   std::vector<ContactTrack> contacts;
+  std::vector<SignalTrack> signals;         // the controller's, in its own order (none for some behaviours)
 };
 
 struct SimRecording {
@@ -97,6 +109,7 @@ bool verifySimCache(const std::string& path);
 struct SimChannel {
   std::string path;                     // dataset path without leading slash, "actors/anna/com"
   std::string units;                    // the dataset's `units` attribute
+  std::string description;              // the dataset's `description` attribute (controller signals), else empty
   std::vector<std::string> components;  // column names: x,y,z / w,x,y,z / dof names; {""} if scalar
   bool scalar = false;                  // an [n] dataset (time, state) rather than [n, K]
   const std::vector<double>* doubles = nullptr;  // [n, components.size()], or

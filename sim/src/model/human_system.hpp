@@ -57,6 +57,18 @@ class ActorController {
   virtual void update(const SimTK::State& state) = 0;
   // Segments other than the feet that may touch the ground without it being a fall.
   virtual bool allowsGroundContact(int segment) const { (void)segment; return false; }
+  // The controller's own signals, recorded with the motion (actors/NAME/controller/ in the sim
+  // cache): what it aims for and what it adapts. Fixed for the run; none by default.
+  struct Signal {
+    std::string name, units, description;
+  };
+  virtual std::vector<Signal> signals() const { return {}; }
+  // Their values at this state (realized to Stage::Acceleration, after this tick's update), in
+  // the order of signals(). Reads only: recording must not change the motion.
+  virtual void sampleSignals(const SimTK::State& state, std::vector<double>& values) const {
+    (void)state;
+    values.clear();
+  }
   const StateMachine& stateMachine() const { return machine_; }
 
  protected:

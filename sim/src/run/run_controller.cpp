@@ -612,6 +612,35 @@ RunController::Foot RunController::measureFoot(const SimTK::State& state, int le
   return foot;
 }
 
+std::vector<ActorController::Signal> RunController::signals() const {
+  std::vector<Signal> names = {
+      {"requested_speed", "m/s", "the shot's speed keys, ramped (from a stop's slow-down on, at most its approach speed): before a standing start's ramp, the pacing of a change and the stop's deceleration"},
+      {"desired_speed", "m/s", "the speed the controller aims for (equation 2's desired velocity): the request paced, bounded by a standing start's ramp and a stop's deceleration"},
+      {"forward_speed", "m/s", "the centre of mass's speed along the heading through the controller's low-pass (a stride's ripple out): what the pacing and the constants' schedule read"},
+      {"desired_heading", "rad", "the facing direction the stance hip servos the pelvis to (about +Z; from the heading keys or the path)"},
+      {"desired_lean", "rad", "the pelvis roll target, the lean into a curve (about the heading's forward axis; positive lifts the left side)"},
+      {"speed_integral_share", "m", "the speed error integral's share of the foot placement ahead of the hip (added to equation 2, within its limit)"},
+      {"thrust_scale", "1", "the push-off regulation's factor on the stance ankle's thrust angle and stiffness"},
+      {"stance_estimate", "s", "t_s of equation 2: the stance duration expected from the previous stances"},
+      {"active_leg", "1", "the leg the state machine (Figure 3) follows: 0 left, 1 right"},
+      {"pacing", "1", "1 while a change of speed is paced (the desired speed held near the measured one), else 0"},
+      {"stop_phase", "1", "0 running, 1 slowing to the stop's approach speed, 2 stopping, 3 the stand behaviour has taken over"},
+  };
+  if (path_) names.push_back({"path_arc_length", "m", "the arc length of the runner's projection on the shot's path"});
+  return names;
+}
+
+void RunController::sampleSignals(const SimTK::State& state, std::vector<double>& values) const {
+  const double t = state.getTime();
+  const double share = p_.speedIntegralGain > 0
+                           ? std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit)
+                           : 0.0;
+  const double stopPhase = handoverTime_ >= 0 ? 3 : stopping_ ? 2 : approachStart_ >= 0 ? 1 : 0;
+  values = {choreographySpeed(t), desiredSpeed(t), forwardSpeedFiltered_, desiredHeading(t), desiredRoll_.at(t), share,
+            thrustScale_, stanceEstimate_, static_cast<double>(active_), pacing_ ? 1.0 : 0.0, stopPhase};
+  if (path_) values.push_back(pathS_);
+}
+
 double RunController::ankleAheadOfCom(const SimTK::State& state, int leg) const {
   const double heading = desiredHeading(state.getTime());
   const Vec3 ankle = actor_.bodies[footSegment_[leg]].getBodyOriginLocation(state);

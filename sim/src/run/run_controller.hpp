@@ -238,6 +238,11 @@ class RunController : public ActorController {
   double expectedStance() const { return stanceEstimate_; }
   const std::vector<double>& stanceDurations() const { return stanceDurations_; }
   double thrustScale() const { return thrustScale_; }
+  // Recorded with the motion (the sim cache's actors/NAME/controller/): the speeds asked for and
+  // aimed at, the heading and lean, the speed integral's share, the thrust scale, t_s, the
+  // active leg, the pacing and the stop's phase (and the arc length along a path).
+  std::vector<Signal> signals() const override;
+  void sampleSignals(const SimTK::State& state, std::vector<double>& values) const override;
 
  private:
   struct LegDofs { int hipPitch, hipRoll, hipYaw, knee, ankle, toe; };

@@ -324,6 +324,17 @@ void StandController::command(const SimTK::State& state, std::vector<ServoComman
   }
 }
 
+std::vector<ActorController::Signal> StandController::signals() const {
+  return {{"com_error_forward", "m", "the centre of mass ahead of its target over the feet, along the heading"},
+          {"com_error_left", "m", "the centre of mass to the left of its target over the feet"},
+          {"capture_margin", "m", "the capture point's distance inside the support polygon (< 0: outside, a step would be needed)"}};
+}
+
+void StandController::sampleSignals(const SimTK::State& state, std::vector<double>& values) const {
+  const Balance balance = measureBalance(state);
+  values = {balance.error[0], balance.error[1], balance.margin};
+}
+
 Vec2 StandController::pelvisFromCom(const SimTK::State& state, const Balance& balance) const {
   const Vec3 pelvis = headingFromWorld_ * actor_.bodies[0].getBodyOriginLocation(state);
   return Vec2(pelvis[0] - balance.comInHeading[0], pelvis[1] - balance.comInHeading[1]);

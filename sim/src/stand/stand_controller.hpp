@@ -56,6 +56,10 @@ class StandController : public ActorController {
 
   void command(const SimTK::State& state, std::vector<ServoCommand>& commands) const override;
   void update(const SimTK::State& state) override;
+  // Recorded with the motion: the COM's error from its target over the feet (forward, left) and
+  // the capture point's margin inside the support polygon.
+  std::vector<Signal> signals() const override;
+  void sampleSignals(const SimTK::State& state, std::vector<double>& values) const override;
   // Takes over an athlete that arrives in motion from another behaviour (the runner's stop):
   // balance about the heading the pelvis has now, from a fresh start of the feedback, with the
   // feet where they are. For landingTime (s) the legs give as the body comes down (a landing's
