@@ -14,6 +14,7 @@
 #include "athletics/hash.hpp"
 #include "athletics/sim.hpp"
 #include "controller/body_state.hpp"
+#include "integrator/stage_integrator.hpp"
 #include "model/controller_factory.hpp"
 #include "model/human_system.hpp"
 
@@ -186,14 +187,12 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
 
   // Implicit (BDF, Newton) integration: stiff ground contact, sticking friction and servo
   // damping on light distal segments make explicit methods take ~50 µs steps; BDF takes
-  // millisecond steps on the same system (measured: BENCHMARKS.md).
-  CPodesIntegrator integrator(system.system(), CPodes::BDF, CPodes::Newton);
+  // millisecond steps on the same system (measured: BENCHMARKS.md). The stage drives CPodes
+  // itself (sim::StageIntegrator), with CPodesIntegrator's settings.
   // BDF order at most 2 (A-stable): contact making and breaking and the controllers' state
   // changes keep the solution only piecewise smooth, and the higher orders spent more force
   // evaluations than they saved (stand shot: 18.0k → 14.4k evaluations, −13 % run time).
-  integrator.setOrderLimit(2);
-  integrator.setAccuracy(shot.sim.accuracy);
-  integrator.setReturnEveryInternalStep(false);
+  sim::StageIntegrator integrator(system.system(), shot.sim.accuracy, 2);
   integrator.initialize(state);
 
   // A failed step is first retried from the last accepted state with the integrator started
@@ -212,7 +211,7 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
         const double t = (sample - 1 + static_cast<double>(tick) / ticksPerSample) / shot.sim.sampleRate;
         // stepTo also returns at the start of a continuous interval; a few returns short of
         // the tick are normal, a stall is a failure.
-        for (int attempt = 0; attempt < 4 && integrator.getTime() < t - 1e-12 && !integrator.isSimulationOver(); ++attempt) {
+        for (int attempt = 0; attempt < 4 && integrator.getTime() < t - 1e-12; ++attempt) {
           // A failed step (CPodes: the error test failed down to its minimum step) that the
           // restarts above do not get past is the run's failure, reported with the time and
           // the controllers' states like a fall, so that what was simulated up to it is kept
@@ -234,11 +233,10 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
                            "; states: " + sim::describeControllerStates(system) + ")");
           }
         }
-        if (integrator.isSimulationOver() || integrator.getTime() < t - 1e-12)
-          throw RunError("integration stopped at t = " + sim::formatTime(integrator.getTime()) + " s: " +
-                         (integrator.isSimulationOver() ? Integrator::getTerminationReasonString(integrator.getTerminationReason())
-                                                        : std::string("the integrator could not reach the next control tick")) +
-                         " (states: " + sim::describeControllerStates(system) + ")");
+        if (integrator.getTime() < t - 1e-12)
+          throw RunError("integration stopped at t = " + sim::formatTime(integrator.getTime()) +
+                         " s: the integrator could not reach the next control tick (states: " +
+                         sim::describeControllerStates(system) + ")");
         const State& current = integrator.getState();
         for (sim::ActorModel& actor : system.actors()) actor.controller->update(current);
         sim::checkForFalls(system, current);
@@ -255,9 +253,10 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   recorder.finish();
   // A diagnostic for tuning speed (sim/README.md): the integrator's work for this run.
   if (std::getenv("ATHLETICS_SIM_STATS"))
-    std::fprintf(stderr, "integrator: %d steps taken, %d attempted, %d error-test failures, %d force evaluations, %d restarts\n",
-                 integrator.getNumStepsTaken(), integrator.getNumStepsAttempted(), integrator.getNumErrorTestFailures(),
-                 integrator.getNumRealizations(), restarts);
+    std::fprintf(stderr,
+                 "integrator: %d steps taken, %d error-test failures, %d Newton convergence failures, %d force evaluations, %d restarts\n",
+                 integrator.stepsTaken(), integrator.errorTestFailures(), integrator.convergenceFailures(), integrator.evaluations(),
+                 restarts);
   return recording;
 }
 

@@ -1,0 +1,57 @@
+// The sim stage's integrator: SimTK::CPodes (BDF, Newton iteration, dense direct solver) driven
+// by the stage itself instead of through SimTK::CPodesIntegrator, with the same settings, so the
+// motion is the same to the bit (BENCHMARKS.md, session 21). Owning the driver is what lets
+// the stage choose what CPodesIntegrator fixes: here, what each of CPodes' evaluations of
+// ẏ = f(t, y) has to realize again (setTimeAndY); next, the Newton convergence coefficient and
+// a Jacobian of its own.
+#pragma once
+
+#include <Simbody.h>
+
+#include <memory>
+
+namespace athletics::sim {
+
+class StageIntegrator : public SimTK::CPodesSystem {
+ public:
+  // accuracy: CPodes' relative tolerance (its absolute one is a tenth of it, as
+  // CPodesIntegrator's); orderLimit: the highest BDF order.
+  StageIntegrator(const SimTK::MultibodySystem& system, double accuracy, int orderLimit);
+
+  // (Re)starts from this state: order 1, a new Jacobian and step size. Counts carry on.
+  void initialize(const SimTK::State& state);
+  // Integrates to `time` (CPodes interpolates back from its last internal step) and realizes the
+  // state there to Stage::Velocity. Throws SimTK::Exception::Base if CPodes fails.
+  void stepTo(double time);
+  const SimTK::State& getState() const { return state_; }
+  double getTime() const { return state_.getTime(); }
+
+  // Work so far, over every initialize(): internal steps, those that failed CPodes' error test
+  // or its Newton iteration, and evaluations of f (the difference-quotient Jacobian's included).
+  int stepsTaken() const;
+  int errorTestFailures() const;
+  int convergenceFailures() const;
+  int evaluations() const { return evaluations_; }
+
+  // SimTK::CPodesSystem: what CPodes calls.
+  int explicitODE(SimTK::Real t, const SimTK::Vector& y, SimTK::Vector& ydot) const override;
+  int project(SimTK::Real t, const SimTK::Vector& y, SimTK::Vector& correction, SimTK::Real epsProjection,
+              SimTK::Vector& error) const override;
+
+ private:
+  // Sets t and y in `state`, only where they differ from its values (explicitODE()), through
+  // MobilizedBody's setters: State::updY()'s inline code does not match the layout of Debian's
+  // Simbody build (human_system.cpp's setStartVelocity met the same).
+  void setTimeAndY(SimTK::State& state, SimTK::Real t, const SimTK::Vector& y) const;
+
+  const SimTK::MultibodySystem& system_;
+  double accuracy_;
+  int orderLimit_;
+  std::unique_ptr<SimTK::CPodes> cpodes_;
+  SimTK::State state_;          // at the last stepTo()
+  mutable SimTK::State work_;   // CPodes' evaluations
+  mutable int evaluations_ = 0;
+  int stepsBefore_ = 0, errorFailuresBefore_ = 0, convergenceFailuresBefore_ = 0;  // of earlier initialize()s
+};
+
+}  // namespace athletics::sim
