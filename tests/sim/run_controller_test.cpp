@@ -358,6 +358,29 @@ TEST(RunStop, FromFourMetresPerSecondFirstSlowsToTheApproachSpeed) {
   EXPECT_DOUBLE_EQ(signalAt(run.recording, "requested_speed", 2.0), 3.0);
 }
 
+// On a path the cache records where the runner is along it and off it, as the controller sees
+// them: for a path along +X from the origin, the COM's x and y at every sample (a running start
+// at 3 m/s, 3 s).
+TEST(RunPathSignals, AreTheComsArcLengthAndOffsetAcrossThePath) {
+  const Shot shot = run_testing::runShot("run_path_signals", 3.0,
+                                         "    start: {speed: 3.0}\n"
+                                         "    path:\n"
+                                         "      points: [[0, 0], [60, 0]]\n"
+                                         "      stop_at_end: false\n"
+                                         "    choreography:\n"
+                                         "      - {time: 0, speed: 3.0, ramp: 0}\n");
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  const SimRecording recording = runSimulation(shot, config);  // a fall throws
+  const ActorTrack& actor = recording.actors.at(0);
+  for (double t : {0.5, 1.5, 3.0}) {
+    const std::size_t i = static_cast<std::size_t>(std::lround(t * recording.sampleRate));
+    EXPECT_NEAR(signalAt(recording, "path_arc_length", t), actor.com[3 * i], 1e-9) << t;
+    EXPECT_NEAR(signalAt(recording, "path_lateral_error", t), actor.com[3 * i + 1], 1e-9) << t;
+  }
+  EXPECT_GT(signalAt(recording, "path_arc_length", 3.0), 7.5);  // running on along it
+}
+
 // The standing start (start.speed 0): the stand behaviour leans the body forward ('start'),
 // the left foot pushes once the COM is ahead of it while the right swings through and lands
 // (a walking step: the left stance ends in the right's loading, no flight), then the runner

@@ -578,6 +578,7 @@ void RunController::followPath(const SimTK::State& state) {
   if (path_) {
     const GroundPath::Projection here = path_->project({com.position[0], com.position[1]}, pathS_);
     pathS_ = here.s;
+    pathLateralError_ = here.lateralError;
     // The heading filter lags its target by about 2/ω (critically damped): take the path's
     // heading that far ahead, so the runner turns with the corner instead of after it.
     const double lagDistance = desiredSpeed(t) * 2 / p_.headingBandwidth;
@@ -626,7 +627,10 @@ std::vector<ActorController::Signal> RunController::signals() const {
       {"pacing", "1", "1 while a change of speed is paced (the desired speed held near the measured one), else 0"},
       {"stop_phase", "1", "0 running, 1 slowing to the stop's approach speed, 2 stopping, 3 the stand behaviour has taken over"},
   };
-  if (path_) names.push_back({"path_arc_length", "m", "the arc length of the runner's projection on the shot's path"});
+  if (path_) {
+    names.push_back({"path_arc_length", "m", "the arc length of the runner's projection on the shot's path"});
+    names.push_back({"path_lateral_error", "m", "the centre of mass's distance from the path, across it (> 0: to its left), which the steering corrects"});
+  }
   return names;
 }
 
@@ -638,7 +642,7 @@ void RunController::sampleSignals(const SimTK::State& state, std::vector<double>
   const double stopPhase = handoverTime_ >= 0 ? 3 : stopping_ ? 2 : approachStart_ >= 0 ? 1 : 0;
   values = {choreographySpeed(t), desiredSpeed(t), forwardSpeedFiltered_, desiredHeading(t), desiredRoll_.at(t), share,
             thrustScale_, stanceEstimate_, static_cast<double>(active_), pacing_ ? 1.0 : 0.0, stopPhase};
-  if (path_) values.push_back(pathS_);
+  if (path_) values.insert(values.end(), {pathS_, pathLateralError_});
 }
 
 double RunController::ankleAheadOfCom(const SimTK::State& state, int leg) const {

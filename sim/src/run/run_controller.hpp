@@ -240,7 +240,8 @@ class RunController : public ActorController {
   double thrustScale() const { return thrustScale_; }
   // Recorded with the motion (the sim cache's actors/NAME/controller/): the speeds asked for and
   // aimed at, the heading and lean, the speed integral's share, the thrust scale, t_s, the
-  // active leg, the pacing and the stop's phase (and the arc length along a path).
+  // active leg, the pacing and the stop's phase (and, on a path, the arc length along it and the
+  // distance from it).
   std::vector<Signal> signals() const override;
   void sampleSignals(const SimTK::State& state, std::vector<double>& values) const override;
 
@@ -332,6 +333,7 @@ class RunController : public ActorController {
   double handoverTime_ = -1;          // s, when stand_ took over (< 0: not yet)
   std::optional<GroundPath> path_;   // the shot's path, if any
   double pathS_ = 0;                  // m, arc length of the runner's projection on it
+  double pathLateralError_ = 0;       // m, the COM's offset across the path there (> 0: left), at the last update
   Filtered pathHeading_;              // rad, desired heading on a path (continuous, unwrapped)
   double steeringAngle_ = 0;          // rad, the desired velocity's direction from the desired heading (path_steer_by_velocity)
   double speedErrorIntegral_ = 0;     // m, ∫(ẋ − ẋd) dt along the heading
