@@ -5,9 +5,11 @@ target_include_directories(athletics_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(athletics_sim PUBLIC athletics_pipeline PRIVATE ${Simbody_LIBRARIES})
 target_include_directories(athletics_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-# The stage's CPodes driver sets State variables through SimTKcommon's header-inline code
-# (State::updTime()). Its out-of-line copies stay hidden in this library: exported from the
-# executable, the dynamic linker would bind libSimTKcommon's own calls to them, and those copies
-# do not match the layout of Debian's Simbody build (a crash in realizeTopology, session 21).
+# The stage's CPodes driver calls SimTKcommon's header-inline State code (State::updTime() and
+# what it calls). Without this flag the out-of-line copies the compiler emits for it are exported
+# from the executable, the dynamic linker binds libSimTKcommon's own calls to them, and the
+# stage crashed in realizeTopology before integrating at all (session 21): Debian's library and
+# the headers do not agree on that code. (State::updY() and updU() crash even when they stay
+# hidden, so the driver sets q and u through MobilizedBody instead: stage_integrator.hpp.)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/integrator/stage_integrator.cpp
                             PROPERTIES COMPILE_OPTIONS "-fvisibility-inlines-hidden")

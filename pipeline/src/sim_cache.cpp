@@ -522,7 +522,8 @@ ActorTrack readActorSkeleton(hid_t file, const std::string& name) {
   if (H5Lexists(file, (base + "/controller").c_str(), H5P_DEFAULT) > 0)
     for (const std::string& signalName : memberNames(file, base + "/controller")) {
       Handle dataset = openDataset(file, base + "/controller/" + signalName);
-      actor.signals.push_back({signalName, readStringAttribute(dataset, "units"), readStringAttribute(dataset, "description"), {}});
+      const std::string description = hasAttribute(dataset, "description") ? readStringAttribute(dataset, "description") : "";
+      actor.signals.push_back({signalName, readStringAttribute(dataset, "units"), description, {}});
     }
   return actor;
 }

@@ -24,8 +24,8 @@ namespace {
 using namespace SimTK;
 
 // Controllers run at a fixed rate that is a whole multiple of the sample rate, so samples
-// fall on control ticks. Each tick costs about two force evaluations (the controller update
-// and the fall check realize the interpolated state), so the rate is no higher than needed:
+// fall on control ticks. Each tick costs about two force evaluations (the controllers' update
+// and the fall check realize the state at the tick), so the rate is no higher than needed:
 // at 1 kHz the ticks doubled the stand shot's run time.
 constexpr double kMinControlRate = 240;  // Hz
 // A segment other than the feet that presses on the ground with more than this is a fall.
@@ -70,6 +70,16 @@ class Recorder {
 
   // Records one sample; the state must be realized to Stage::Acceleration.
   void record(const State& state) {
+    // The controllers' signals first, so that a controller that samples another number of them
+    // than it names stops the stage before anything of this sample is written.
+    signalValues_.resize(shot_.actors().size());
+    for (std::size_t a = 0; a < shot_.actors().size(); ++a) {
+      const ActorModel& actor = shot_.actors()[a];
+      actor.controller->sampleSignals(state, signalValues_[a]);
+      if (signalValues_[a].size() != recording_.actors[a].signals.size())
+        throw std::logic_error(actor.actor->name + ": the controller sampled " + std::to_string(signalValues_[a].size()) +
+                               " signals, it names " + std::to_string(recording_.actors[a].signals.size()));
+    }
     recording_.time.push_back(state.getTime());
     for (std::size_t a = 0; a < shot_.actors().size(); ++a) {
       const ActorModel& actor = shot_.actors()[a];
@@ -111,11 +121,7 @@ class Recorder {
         }
       }
       track.state.push_back(actor.controller->stateMachine().current());
-      actor.controller->sampleSignals(state, signalValues_);
-      if (signalValues_.size() != track.signals.size())
-        throw std::logic_error(actor.actor->name + ": the controller sampled " + std::to_string(signalValues_.size()) +
-                               " signals, it names " + std::to_string(track.signals.size()));
-      for (std::size_t k = 0; k < signalValues_.size(); ++k) track.signals[k].values.push_back(signalValues_[k]);
+      for (std::size_t k = 0; k < signalValues_[a].size(); ++k) track.signals[k].values.push_back(signalValues_[a][k]);
     }
   }
 
@@ -130,7 +136,7 @@ class Recorder {
   std::vector<Vec3> contactForces_;
   std::vector<double> torques_;
   std::vector<sim::ServoCommand> commands_;
-  std::vector<double> signalValues_;
+  std::vector<std::vector<double>> signalValues_;  // [actor][signal], the sample being recorded
 };
 
 std::string describeControllerStates(const ShotSystem& shot) {
@@ -209,8 +215,8 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
     for (long sample = 1; sample < samples; ++sample) {
       for (int tick = 1; tick <= ticksPerSample; ++tick) {
         const double t = (sample - 1 + static_cast<double>(tick) / ticksPerSample) / shot.sim.sampleRate;
-        // stepTo also returns at the start of a continuous interval; a few returns short of
-        // the tick are normal, a stall is a failure.
+        // stepTo may stop short of the tick (CPodes' limit of internal steps per call, with
+        // its progress kept): a few returns short are normal, a stall is a failure.
         for (int attempt = 0; attempt < 4 && integrator.getTime() < t - 1e-12; ++attempt) {
           // A failed step (CPodes: the error test failed down to its minimum step) that the
           // restarts above do not get past is the run's failure, reported with the time and

@@ -73,7 +73,8 @@ SimRecording recording(size_t n) {
   rec.actors[1].events = {{0.75, "stand", "balance_recovery"}};
   // Controller signals on the first actor only (a behaviour may record none).
   rec.actors[0].signals = {{"desired_speed", "m/s", "the speed aimed for", ramp(n, 20)},
-                           {"active_leg", "1", "0 left, 1 right", ramp(n, 21)}};
+                           {"active_leg", "1", "0 left, 1 right", ramp(n, 21)},
+                           {"undescribed", "1", "", ramp(n, 22)}};  // no description attribute
   return rec;
 }
 
@@ -145,9 +146,10 @@ TEST(SimCache, RoundTripKeepsEverythingInOrder) {
   EXPECT_EQ(back.actors[1].name, "ben");
   EXPECT_EQ(back.actors[0].joints[0].name, "knee_l");  // creation order, not alphabetical
   EXPECT_EQ(back.actors[0].bodies[1].name, "thigh_l");
-  ASSERT_EQ(back.actors[0].signals.size(), 2u);
+  ASSERT_EQ(back.actors[0].signals.size(), 3u);
   EXPECT_EQ(back.actors[0].signals[1].name, "active_leg");  // the controller's order
   EXPECT_EQ(back.actors[0].signals[0].description, "the speed aimed for");
+  EXPECT_EQ(back.actors[0].signals[2].description, "");
   EXPECT_TRUE(back.actors[1].signals.empty());
   EXPECT_TRUE(verifySimCache(path));
   // No temporary file is left beside the target.

@@ -18,7 +18,12 @@ using namespace SimTK;
 // broken), with the controllers' state frozen (no update()), integrated by each to the same
 // report times.
 TEST(StageIntegrator, IntegratesAsCPodesIntegratorToTheBit) {
-  const Shot shot = run_testing::straightRunShot("stage_integrator", 4.0, 0.3, true);
+  // Heading 30°: the start quaternion is not exactly of unit length, so both project it.
+  const Shot shot = run_testing::runShot("stage_integrator", 0.3,
+                                         "    start: {position: [0, 0], heading: 30, speed: 4.0}\n"
+                                         "    choreography:\n"
+                                         "      - {time: 0, speed: 4.0, heading: 30, ramp: 0}\n",
+                                         "", true);
   ShotSystem system(shot, testing_support::sourceDir());
   const State start = system.makeInitialState();
 

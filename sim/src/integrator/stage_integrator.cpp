@@ -1,5 +1,7 @@
 #include "integrator/stage_integrator.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <string>
 
 namespace athletics::sim {
@@ -20,10 +22,22 @@ void StageIntegrator::initialize(const State& state) {
   stepsBefore_ = stepsTaken();
   errorFailuresBefore_ = errorTestFailures();
   convergenceFailuresBefore_ = convergenceFailures();
+  // As Simbody's IntegratorRep::initialize(): the state projected onto its constraints (the
+  // pelvis's unit quaternion) whatever its error, realized, its auto-update discrete variables
+  // taken up; then CPodes set up as CPodesIntegrator's methodInitialize() does.
   state_ = state;
+  if (state_.getNZ() > 0) SimTK_THROW1(Exception::Cant, "the stage's integrator sets no z (the system has none)");
+  system_.realize(state_, Stage::Position);
+  Vector noErrorEstimate;
+  system_.projectQ(state_, noErrorEstimate, ProjectOptions(constraintTolerance())
+                                         .setOption(ProjectOptions::ForceProjection)
+                                         .setOption(ProjectOptions::ForceFullNewton),
+                   projectResults_);
+  system_.realize(state_, Stage::Acceleration);
+  state_.autoUpdateDiscreteVariables();
+  state_.updTime() = state_.getTime();  // (invalidates the cache, so that it is realized with them)
   system_.realize(state_, Stage::Acceleration);
   work_ = state_;
-  // The same calls, in the same order, as CPodesIntegrator's methodInitialize().
   cpodes_ = std::make_unique<CPodes>(CPodes::ExplicitODE, CPodes::BDF, CPodes::Newton);
   cpodes_->setMaxOrd(orderLimit_);
   Real absoluteTolerance = accuracy_ / 10;
@@ -46,9 +60,11 @@ void StageIntegrator::setTimeAndY(State& state, Real t, const Vector& y) const {
   const Vector& q = matter.getQ(state);
   const Vector& u = matter.getU(state);
   const int nq = state.getNQ();
-  const auto differs = [&y](const Vector& now, int first, int yFirst, int count) {
-    for (int k = 0; k < count; ++k)
-      if (now[first + k] != y[yFirst + k]) return true;
+  const auto differs = [&y](const Vector& now, int first, int yFirst, int count) {  // -0.0 is not 0.0 here
+    for (int k = 0; k < count; ++k) {
+      const Real a = now[first + k], b = y[yFirst + k];
+      if (a != b || std::signbit(a) != std::signbit(b)) return true;
+    }
     return false;
   };
   for (MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
@@ -74,13 +90,17 @@ int StageIntegrator::explicitODE(Real t, const Vector& y, Vector& ydot) const {
 
 int StageIntegrator::project(Real t, const Vector& y, Vector& correction, Real, Vector& error) const {
   // After each step: the pelvis's quaternion back to unit length (the system has no other
-  // constraints), its error estimate with it; as CPodesIntegrator's local projection.
+  // constraints) where its error exceeds the constraint tolerance, the error estimate's q part
+  // with it; as CPodesIntegrator's localProjectQAndQErrEstNoThrow().
   try {
     setTimeAndY(work_, t, y);
     system_.realize(work_, Stage::Position);
     Vector qError = error(0, work_.getNQ());
     ProjectResults results;
-    system_.projectQ(work_, qError, ProjectOptions(accuracy_).setOption(ProjectOptions::LocalOnly), results);
+    system_.projectQ(work_, qError,
+                     ProjectOptions(constraintTolerance()).setOption(ProjectOptions::LocalOnly).setOption(ProjectOptions::DontThrow),
+                     results);
+    if (results.getExitStatus() != ProjectResults::Succeeded) return CPodes::RecoverableError;
     error(0, work_.getNQ()) = qError;
   } catch (...) {
     return CPodes::RecoverableError;
@@ -90,12 +110,37 @@ int StageIntegrator::project(Real t, const Vector& y, Vector& correction, Real, 
 }
 
 void StageIntegrator::stepTo(double time) {
-  Real reached = 0;
-  Vector y(state_.getY()), ydot(state_.getYDot());
+  // As CPodesIntegrator::stepTo() in its Normal mode: the discrete variables updated before
+  // time advances; CPodes steps past `time` and interpolates back to it; the returned state is
+  // the interpolated one (with the advanced state's discrete variables), projected.
+  work_.autoUpdateDiscreteVariables();
+  Real reached = state_.getTime();
+  Vector y(state_.getY()), ydot(state_.getNY());
   const int result = cpodes_->step(time, &reached, y, ydot, CPodes::Normal);
-  if (result < 0) SimTK_THROW1(Exception::Cant, std::string("CPodes: ") + cpodes_->getReturnFlagName(result));
-  setTimeAndY(state_, reached, y);
-  system_.realize(state_, Stage::Velocity);
+  const auto keep = [&](Real t) {  // the state at t (interpolated, or where CPodes stopped)
+    state_ = work_;
+    setTimeAndY(state_, t, y);
+    system_.realize(state_, Stage::Position);
+    Vector noErrorEstimate;
+    system_.projectQ(state_, noErrorEstimate, ProjectOptions(constraintTolerance()).setOption(ProjectOptions::LocalOnly),
+                     projectResults_);
+    system_.realize(state_, Stage::Velocity);
+  };
+  if (result == CPodes::TooClose) return;  // `time` is where the state already is
+  if (result == CPodes::TooMuchWork) {     // its internal step limit in one call: progress kept, call again
+    if (reached > state_.getTime()) keep(reached);
+    return;
+  }
+  if (result < 0) {
+    // The step failed: the state is the last one CPodes accepted, so that a restart
+    // (initialize()) goes on from there.
+    if (reached > state_.getTime()) keep(reached);
+    char* name = cpodes_->getReturnFlagName(result);
+    const std::string reason = std::string("CPodes: ") + (name ? name : "failure " + std::to_string(result));
+    std::free(name);
+    SimTK_THROW1(Exception::Cant, reason);
+  }
+  keep(reached);
 }
 
 int StageIntegrator::stepsTaken() const {

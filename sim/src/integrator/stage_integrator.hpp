@@ -17,11 +17,15 @@ class StageIntegrator : public SimTK::CPodesSystem {
   // accuracy: CPodes' relative tolerance (its absolute one is a tenth of it, as
   // CPodesIntegrator's); orderLimit: the highest BDF order.
   StageIntegrator(const SimTK::MultibodySystem& system, double accuracy, int orderLimit);
+  StageIntegrator(const StageIntegrator&) = delete;  // CPodes holds a reference to it
+  StageIntegrator& operator=(const StageIntegrator&) = delete;
 
   // (Re)starts from this state: order 1, a new Jacobian and step size. Counts carry on.
   void initialize(const SimTK::State& state);
   // Integrates to `time` (CPodes interpolates back from its last internal step) and realizes the
-  // state there to Stage::Velocity. Throws SimTK::Exception::Base if CPodes fails.
+  // state there to Stage::Velocity. It may stop short, with the state where CPodes stopped (its
+  // limit of internal steps per call): call again. Throws SimTK::Exception::Base if CPodes fails,
+  // with the state at the last step it accepted.
   void stepTo(double time);
   const SimTK::State& getState() const { return state_; }
   double getTime() const { return state_.getTime(); }
@@ -39,10 +43,14 @@ class StageIntegrator : public SimTK::CPodesSystem {
               SimTK::Vector& error) const override;
 
  private:
-  // Sets t and y in `state`, only where they differ from its values (explicitODE()), through
-  // MobilizedBody's setters: State::updY()'s inline code does not match the layout of Debian's
-  // Simbody build (human_system.cpp's setStartVelocity met the same).
+  // Sets t and y in `state`, only where they differ from its values (explicitODE()). q and u go
+  // through MobilizedBody's setters, compiled in the library: State::updY()'s header-inline code,
+  // compiled here, crashed in its bookkeeping of what depends on y (ListOfDependents), as
+  // State::updU() did for human_system.cpp's setStartVelocity. The time goes through
+  // State::updTime(), whose inline code only marks the stages invalid.
   void setTimeAndY(SimTK::State& state, SimTK::Real t, const SimTK::Vector& y) const;
+  // Simbody's default constraint tolerance: a tenth of the accuracy.
+  double constraintTolerance() const { return accuracy_ / 10; }
 
   const SimTK::MultibodySystem& system_;
   double accuracy_;
@@ -51,6 +59,7 @@ class StageIntegrator : public SimTK::CPodesSystem {
   SimTK::State state_;          // at the last stepTo()
   mutable SimTK::State work_;   // CPodes' evaluations
   mutable int evaluations_ = 0;
+  mutable SimTK::ProjectResults projectResults_;
   int stepsBefore_ = 0, errorFailuresBefore_ = 0, convergenceFailuresBefore_ = 0;  // of earlier initialize()s
 };
 
