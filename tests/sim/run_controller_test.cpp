@@ -411,6 +411,10 @@ TEST(RunStandingStart, LeansTakesAWalkingStepAndRuns) {
   EXPECT_GT(x, 3.0) << "COM x at the end";
   const double startX = com[0];
   EXPECT_LT(std::abs(startX), 0.1);
+  // The set phase is the stand behaviour's: its signals, recorded beside the runner's, show the
+  // capture point inside the feet before the lean carries it out.
+  EXPECT_EQ(signalAt(recording, "stop_phase", 0.1), 0.0);
+  EXPECT_GT(signalAt(recording, "stand_capture_margin", 0.1), 0.0);
 }
 
 // The standing start's ramp up (run.yaml start_acceleration) is the start's own, not a change

@@ -631,6 +631,12 @@ std::vector<ActorController::Signal> RunController::signals() const {
     names.push_back({"path_arc_length", "m", "the arc length of the runner's projection on the shot's path"});
     names.push_back({"path_lateral_error", "m", "the centre of mass's distance from the path, across it (> 0: to its left), which the steering corrects"});
   }
+  // The stand behaviour's, which balances a standing start's set phase and the end of a stop.
+  for (Signal signal : stand_.signals()) {
+    signal.name = "stand_" + signal.name;
+    signal.description = "the stand behaviour's (a standing start's set phase, and from stop_phase 3): " + signal.description;
+    names.push_back(signal);
+  }
   return names;
 }
 
@@ -643,6 +649,9 @@ void RunController::sampleSignals(const SimTK::State& state, std::vector<double>
   values = {choreographySpeed(t), desiredSpeed(t), forwardSpeedFiltered_, desiredHeading(t), desiredRoll_.at(t), share,
             thrustScale_, stanceEstimate_, static_cast<double>(active_), pacing_ ? 1.0 : 0.0, stopPhase};
   if (path_) values.insert(values.end(), {pathS_, pathLateralError_});
+  std::vector<double> stand;
+  stand_.sampleSignals(state, stand);
+  values.insert(values.end(), stand.begin(), stand.end());
 }
 
 double RunController::ankleAheadOfCom(const SimTK::State& state, int leg) const {

@@ -241,7 +241,7 @@ class RunController : public ActorController {
   // Recorded with the motion (the sim cache's actors/NAME/controller/): the speeds asked for and
   // aimed at, the heading and lean, the speed integral's share, the thrust scale, t_s, the
   // active leg, the pacing and the stop's phase (and, on a path, the arc length along it and the
-  // distance from it).
+  // distance from it); then the stand behaviour's, prefixed stand_.
   std::vector<Signal> signals() const override;
   void sampleSignals(const SimTK::State& state, std::vector<double>& values) const override;
 
