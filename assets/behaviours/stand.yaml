@@ -69,6 +69,12 @@ take_over:
   com_lateral_velocity_gain: 3  # s, sideways
   com_integral_gain: 0.5  # 1/s
   integral_limit: 0.025   # m: bound of com_integral_gain·∫e
+  # The ankles brake (the ankle strategy added to the hold's foot-flat set points, within the COP
+  # bound): chosen on tools/tune_run/suite.py --only stop_3,stop_path_3 over three sets of eight
+  # nudges (docs/running.md "Round 23"): 0 / 0 held 11 of 48, 1 / 0.3 4 of 16, 2 / 1 17 of 32,
+  # 3 / 2 26 of 48 (stop_3 20 of 24).
+  hold_ankle_com_gain: 3           # rad/m of COM error, forward
+  hold_ankle_com_velocity_gain: 2  # rad/(m/s) of COM velocity, forward
   target_time: 0        # s: the COM target moves from where the COM arrived to between the feet
   stiffness_scale: 3    # x stance_gains_per_kg for the legs in the hold (not the toes)
   load_compensation: 1  # x each leg's weight share, fed forward as joint torques

@@ -245,6 +245,13 @@ FromFourMetresPerSecond runFromFourMetresPerSecond(const std::string& name, cons
   return run;
 }
 
+// The sim stage on a test shot, with the assets of the source tree.
+SimRecording simulateFromTheSourceTree(const Shot& shot) {
+  SimConfig config;
+  config.projectRoot = ATHLETICS_SOURCE_DIR;
+  return runSimulation(shot, config);
+}
+
 // A controller signal of the recording (actors/NAME/controller/SIGNAL in the cache) at the
 // first sample at or after `time`.
 double signalAt(const SimRecording& recording, const std::string& name, double time) {
@@ -369,9 +376,7 @@ TEST(RunPathSignals, AreTheComsArcLengthAndOffsetAcrossThePath) {
                                          "      stop_at_end: false\n"
                                          "    choreography:\n"
                                          "      - {time: 0, speed: 3.0, ramp: 0}\n");
-  SimConfig config;
-  config.projectRoot = ATHLETICS_SOURCE_DIR;
-  const SimRecording recording = runSimulation(shot, config);  // a fall throws
+  const SimRecording recording = simulateFromTheSourceTree(shot);  // a fall throws
   const ActorTrack& actor = recording.actors.at(0);
   for (double t : {0.5, 1.5, 3.0}) {
     const std::size_t i = static_cast<std::size_t>(std::lround(t * recording.sampleRate));
@@ -379,6 +384,26 @@ TEST(RunPathSignals, AreTheComsArcLengthAndOffsetAcrossThePath) {
     EXPECT_NEAR(signalAt(recording, "path_lateral_error", t), actor.com[3 * i + 1], 1e-9) << t;
   }
   EXPECT_GT(signalAt(recording, "path_arc_length", 3.0), 7.5);  // running on along it
+}
+
+// The stand's hold brakes a stop's landing with the ankles (stand.yaml take_over
+// hold_ankle_com_*, round 23): a running start at 2.975 m/s, a stop key at 2 s, 11 s (the suite's
+// stop_3 at one of its nudges): the stand takes over and the COM is still (under 0.1 m/s) over
+// the last 2 s. With both gains 0 this trial falls at 8.74 s, forward over the feet.
+TEST(RunStop, TheHoldBrakesTheLandingWithTheAnkles) {
+  const Shot shot = run_testing::runShot("run_stop_hold", 11.0,
+                                         "    start: {position: [0, 0], heading: 0, speed: 2.975}\n"
+                                         "    choreography:\n"
+                                         "      - {time: 0, speed: 2.975, heading: 0, ramp: 0}\n"
+                                         "      - {time: 2, stop: true}\n");
+  const SimRecording recording = simulateFromTheSourceTree(shot);  // a fall throws
+  const ActorTrack& actor = recording.actors.at(0);
+  EXPECT_EQ(signalAt(recording, "stop_phase", 10.9), 3.0);
+  double fastest = 0;
+  for (std::size_t i = 0; i < recording.time.size(); ++i)
+    if (recording.time[i] >= 9.0) fastest = std::max(fastest, std::hypot(actor.comVelocity[3 * i], actor.comVelocity[3 * i + 1]));
+  std::printf("[ stop     ] 2.975 m/s, stop key at 2 s: fastest COM speed over 9-11 s %.3f m/s\n", fastest);
+  EXPECT_LT(fastest, 0.1);
 }
 
 // The standing start (start.speed 0): the stand behaviour leans the body forward ('start'),

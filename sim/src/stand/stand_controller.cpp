@@ -70,6 +70,8 @@ StandParameters loadStandParameters(const std::string& path) {
   parameters.takeOver.copMargin = readNumber(takeOver, "ankle_cop_margin", path);
   parameters.takeOver.comLateralVelocityGain = readNumber(takeOver, "com_lateral_velocity_gain", path);
   parameters.takeOver.integralLimit = readNumber(takeOver, "integral_limit", path);
+  parameters.takeOver.ankleComGain = readNumber(takeOver, "hold_ankle_com_gain", path);
+  parameters.takeOver.ankleComVelocityGain = readNumber(takeOver, "hold_ankle_com_velocity_gain", path);
   for (const auto& joint : balance["stance_gains_per_kg"]) {
     const YAML::Node gains = joint.second;
     parameters.stanceGainsPerKg[joint.first.as<std::string>()] = {readNumber(gains, "kp", path), readNumber(gains, "kd", path)};
@@ -362,6 +364,12 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
   const Vec2 comTarget = Vec2(balance.comInHeading[0], balance.comInHeading[1]) - balance.error;
   const Vec2 damping(gains.comVelocityGain * balance.velocity[0], gains.comLateralVelocityGain * balance.velocity[1]);
   const Vec2 place = comTarget + pelvisFromCom_ - damping - gains.comIntegralGain * comErrorIntegral_;
+  // The pelvis's place alone does not brake a body that arrives moving: its velocity term puts
+  // the target out of the legs' reach, they straighten and the feet go up on tiptoe (round 12),
+  // and the COM ran on at 0.4-0.6 m/s after a landing that had captured it (round 23). The
+  // ankles brake within their reach: plantarflexion while the COM is ahead of its target or
+  // moving forward moves the centre of pressure towards the toes, up to the COP bound.
+  const double ankleBrake = gains.ankleComGain * balance.error[0] + gains.ankleComVelocityGain * balance.velocity[0];
   Vec3 pelvisTarget(place[0], place[1], 0);
 
   // The ankles stay where they are on the ground, flat (a foot still in the air comes down),
@@ -433,7 +441,7 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
       stance(leg.knee, "knee", gains.stiffnessScale);
     }
     if (leg.anklePitch >= 0) {  // the foot flat under the desired leg
-      commands[leg.anklePitch].angle = -(pitchDesired + angles.hipPitch + angles.knee);
+      commands[leg.anklePitch].angle = -(pitchDesired + angles.hipPitch + angles.knee) + ankleBrake;
       stance(leg.anklePitch, "ankle", gains.stiffnessScale);
       const double load = weight * (side == 0 ? leftShare : 1 - leftShare);
       commands[leg.anklePitch].maxTorque = gains.copMargin * load * footToe_;

@@ -46,6 +46,10 @@ struct StandParameters {
     double stiffnessScale = 1;    // × the stance gains for the legs' servos in the hold
     double loadCompensation = 1;  // × each leg's weight share fed forward as joint torques (0: none)
     double copMargin = 0.8;       // the ankle torque bound, as balance.cop_margin, for the hold
+    // The ankles brake: their set points add the ankle strategy, rad per m of COM error and per
+    // m/s of COM velocity, forward (the COP bound above limits what they can do).
+    double ankleComGain = 0;
+    double ankleComVelocityGain = 0;
   } takeOver;
 };
 StandParameters loadStandParameters(const std::string& path);
