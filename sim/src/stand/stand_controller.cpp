@@ -365,10 +365,11 @@ void StandController::holdCommand(const SimTK::State& state, const Balance& bala
   const Vec2 damping(gains.comVelocityGain * balance.velocity[0], gains.comLateralVelocityGain * balance.velocity[1]);
   const Vec2 place = comTarget + pelvisFromCom_ - damping - gains.comIntegralGain * comErrorIntegral_;
   // The pelvis's place alone does not brake a body that arrives moving: its velocity term puts
-  // the target out of the legs' reach, they straighten and the feet go up on tiptoe (round 12),
-  // and the COM ran on at 0.4-0.6 m/s after a landing that had captured it (round 23). The
-  // ankles brake within their reach: plantarflexion while the COM is ahead of its target or
-  // moving forward moves the centre of pressure towards the toes, up to the COP bound.
+  // the target out of the legs' reach, they straighten and the feet go up on tiptoe
+  // (docs/running.md, round 12), and the COM ran on at 0.4-0.6 m/s after a landing that had
+  // captured it (round 23). The ankles brake within their reach: plantarflexion while the COM is
+  // ahead of its target or moving forward moves the centre of pressure towards the toes (and
+  // dorsiflexion, behind or backwards, towards the heels), up to the COP bound.
   const double ankleBrake = gains.ankleComGain * balance.error[0] + gains.ankleComVelocityGain * balance.velocity[0];
   Vec3 pelvisTarget(place[0], place[1], 0);
 
