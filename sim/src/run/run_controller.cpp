@@ -642,11 +642,8 @@ std::vector<ActorController::Signal> RunController::signals() const {
 
 void RunController::sampleSignals(const SimTK::State& state, std::vector<double>& values) const {
   const double t = state.getTime();
-  const double share = p_.speedIntegralGain > 0
-                           ? std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit)
-                           : 0.0;
   const double stopPhase = handoverTime_ >= 0 ? 3 : stopping_ ? 2 : approachStart_ >= 0 ? 1 : 0;
-  values = {choreographySpeed(t), desiredSpeed(t), forwardSpeedFiltered_, desiredHeading(t), desiredRoll_.at(t), share,
+  values = {choreographySpeed(t), desiredSpeed(t), forwardSpeedFiltered_, desiredHeading(t), desiredRoll_.at(t), speedIntegralShare(),
             thrustScale_, stanceEstimate_, static_cast<double>(active_), pacing_ ? 1.0 : 0.0, stopPhase};
   if (path_) values.insert(values.end(), {pathS_, pathLateralError_});
   std::vector<double> stand;
@@ -828,7 +825,7 @@ void RunController::computeTargets(const SimTK::State& state) {
     hh[0] += std::clamp(p_.pitchPlacementGain * ((pelvisPitch - p_.bodyPitch) + 0.1 * pitchRate), -0.15, 0.15);
     // Integral action on the speed error: equation 2's proportional term leaves a steady-state
     // error (each stance loses energy the foot placement does not know about).
-    hh[0] += std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit);
+    hh[0] += speedIntegralShare();
     // A speed-up to 5 m/s asks for more speed than the runner has, and equation 2 answers with a
     // foot placed behind the hip; from about 0.1 m behind it the body pitches over the stance
     // foot, the flight collapses and the runner falls forward while "accelerating" (3 -> 5 m/s
@@ -1289,7 +1286,7 @@ void RunController::update(const SimTK::State& state) {
         liftoffTimes_[1] = t;
         if (trace_)  // ATHLETICS_RUN_TRACE (tools/tune_run/steady_share.py reads it)
           std::fprintf(stderr, "run-trace liftoff t %.4f forward %.4f desired %.4f share %.5f thrust %.4f\n", t, forwardSpeedFiltered_, desiredSpeed(t),
-                       std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit), thrustScale_);
+                       speedIntegralShare(), thrustScale_);
         const int leaving = active_;
         active_ = 1 - active_;
         alphaLo_[0] = angle_[legs_[leaving].hipPitch].at(t);

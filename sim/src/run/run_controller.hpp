@@ -6,6 +6,7 @@
 // points move along smooth trajectories.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -268,6 +269,10 @@ class RunController : public ActorController {
   LegPose footPose(const SimTK::Vec2& heelFromHip, double legLength, double pitch) const;  // heel placed, leg length fixed
   void runCommand(const SimTK::State& state, std::vector<ServoCommand>& commands) const;  // the runner's own
   double ankleAheadOfCom(const SimTK::State& state, int leg) const;  // m, along the desired heading
+  // m: the speed integral's share of the foot placement ahead of the hip, within its limit.
+  double speedIntegralShare() const {
+    return std::clamp(p_.speedIntegralGain * speedErrorIntegral_, -p_.speedIntegralLimit, p_.speedIntegralLimit);
+  }
   bool firstStance() const { return standingStart_ && stanceDurations_.empty(); }  // the standing start's first (left) stance
   bool walkingStep() const { return firstStance() || finalStep_; }  // a stance whose idle foot comes down before it ends
   double dofAngle(const SimTK::State& state, int dof) const;  // rad, the DOF's coordinate
