@@ -117,7 +117,9 @@ run:
   roll_gain: 1.0                 # x the lean of a point mass in the curve, atan(v^2 k / g)
   path_lookahead: 3.0            # m: on a path, steer towards the path point this far ahead
   heading_bandwidth: 4.0         # rad/s: desired heading and lean follow the path through this filter
-  path_steer_by_velocity: 0      # 0-1: on a path, the lateral error turns the desired velocity (1) instead of the heading (0)
+  path_steer_by_velocity: 1      # 0-1: on a path, the lateral error turns the desired velocity (1) instead of the heading (0);
+                                 # round 24: 1 here too (was 0 below 4 m/s): from a stand onto a straight path at 3 m/s 21 of 24
+                                 # nudged starts hold (was 14), the acceptance stop stands in 19 of 24 (was 6) (docs/running.md)
   # Swing (active leg in flight) and idle leg
   swing_hip_kp: 12.0132             # tune.py
   swing_hip_kd: 0.736039

@@ -187,11 +187,14 @@ TEST(RunAcceptance, DefaultShotTrackRunRunsTheCurveAndStops) {
 
 // From a standing pose into a run at 3 and at 4 m/s along a straight path: 20 s without a fall,
 // mean forward speed over the last 10 s within 3 % of the request, within 0.5 m of the path.
+// Also at 3.015 m/s, one of the nudged starts (tools/tune_run/suite.py stand_path_3) that fell at
+// 11.3 s, 1.1 m off the path, while the base set steered by turning the heading (docs/running.md
+// round 24): the lateral error grew in a 6 s oscillation.
 class StandingStart : public ::testing::TestWithParam<double> {};
 
 TEST_P(StandingStart, TwentySecondsFromAStandWithinThreePercent) {
   const double v = GetParam();
-  const Shot shot = run_testing::runShot("standing_start_" + std::to_string(static_cast<int>(10 * v)), 20.0,
+  const Shot shot = run_testing::runShot("standing_start_" + std::to_string(std::lround(1000 * v)), 20.0,
                                          "    start: {speed: 0}\n"
                                          "    path: {points: [[0, 0], [200, 0]], stop_at_end: false}\n"
                                          "    choreography:\n      - {time: 0, speed: " + std::to_string(v) + ", ramp: 0}\n");
@@ -204,15 +207,15 @@ TEST_P(StandingStart, TwentySecondsFromAStandWithinThreePercent) {
     if (run.time[i] >= 10.0) sum += run.actors.at(0).comVelocity[3 * i], ++n;
     worst = std::max(worst, std::abs(com[1]));
   }
-  std::printf("[ standing ] %.1f m/s requested: mean %.3f m/s over the last 10 s, worst lateral error %.2f m\n", v,
+  std::printf("[ standing ] %.3f m/s requested: mean %.3f m/s over the last 10 s, worst lateral error %.2f m\n", v,
               n ? sum / n : 0.0, worst);
   ASSERT_GT(n, 0);
   EXPECT_NEAR(sum / n, v, 0.03 * v);
   EXPECT_LT(worst, 0.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Speeds, StandingStart, ::testing::Values(3.0, 4.0),
-                         [](const auto& info) { return "at_" + std::to_string(static_cast<int>(10 * info.param)) + "_dm_per_s"; });
+INSTANTIATE_TEST_SUITE_P(Speeds, StandingStart, ::testing::Values(3.0, 3.015, 4.0),
+                         [](const auto& info) { return "at_" + std::to_string(std::lround(1000 * info.param)) + "_mm_per_s"; });
 
 // A lateral push of 100 N for 0.2 s at the pelvis while running at 4 m/s: the runner recovers
 // and keeps running (no fall, mean speed over the last 4 s within 10 % of the request).
