@@ -4,23 +4,23 @@
 # camera. Schema: shots/README.md;
 # the runner and its limits: docs/running.md ("Round 13", "Round 14"); the track: docs/props.md.
 #
-# How robust it is, measured (docs/running.md, "Round 20"; `tools/tune_run/track.py`):
+# How robust it is, measured (docs/running.md, "Round 25"; `tools/tune_run/track.py --stop-at 25
+# --seconds 64 --speeds ...`):
+# - the start: from the stand the runner runs up to 3 m/s, holds it 2 s, then speeds up to 4 m/s
+#   as a paced change (run.yaml start_stage_*);
 # - the stop: from 4 m/s the runner first slows to 3 m/s (run.yaml stop_approach_speed), starting
 #   41 m before the path's end, and brakes into the stand from there. This trial stands from
-#   57.2 s to the end, 3.9 m past the last point (the jump stop's landing carries it on). The
-#   stop is the runner's weakest part: the same shot ending at x 20 / 30 / 35 / 40 instead of 25
-#   still moves at 0.40 m/s / falls / falls / falls after the stand takes over, and the suite's
-#   nudged stops from 3 m/s stand in 2 of 16;
-# - started at 3.95-4.04 m/s (ten speeds, 0.01 apart) the shot's run without the stop holds its
-#   50 s at 7 of them, within 0.27-0.50 m of the lane line; at 3.96 / 4.02 / 4.04 m/s it falls at
-#   30.3 / 13.3 / 33.0 s (docs/running.md, "Round 19");
-# - the runner stays within 0.27 m of the lane line after the first 3 s;
-# - 1 488 frames: the default render takes about an hour on two cores (BENCHMARKS.md, ~2.6 s a
+#   59.0 s to the end, 6 m past the last point (the jump stop's landing carries it on);
+# - the same shot asked for 3.95-4.04 m/s (ten speeds, 0.01 apart): 8 run to the stop (3.98 falls
+#   on the curve at 24.3 s, 4.02 in the slow-down at 52.2 s); of those 4 stand (3.95, 3.96, 3.97,
+#   4.00) and 4 fall 1.7-2.0 s after the stand takes over. The stop is the runner's weakest part;
+# - this trial stays within 0.42 m of the lane line after the first 3 s;
+# - 1 536 frames: the default render takes about an hour on two cores (BENCHMARKS.md, ~2.6 s a
 #   frame); `make -f Makefile.shots track_run-preview` or `athletics render --frames` for less.
 # World frame: Z up, ground z = 0, metres, seconds; angles in degrees.
 
 shot: track_run
-frames: [1, 1488]            # 62 s at 24 fps: the stand from 57.2 s, and 4.8 s of it
+frames: [1, 1536]            # 64 s at 24 fps: the stand from 59.0 s, and 5 s of it (the start runs at 3 m/s first: run.yaml start_stage_*)
 fps: 24
 
 environment:

@@ -184,6 +184,13 @@ run:
   start_com_lateral: 0.0433         # m: and this much towards the left (first stance) foot
   start_step_com_ahead: 0.07654     # m: COM this far ahead of the ankles starts the first step
   start_acceleration: 1.76938        # m/s^2: the desired speed's ramp up from 0 after the first step
+  # A standing start to faster than start_stage_speed + 0.2 runs first at it, start_stage_hold s after
+  # the ramp up reaches it, then changes up as a paced key at start_stage_rate (0: off; round 25 by
+  # hand: ramped straight to 4 m/s the runner stalled at 2.8 m/s in the 4.0 set's gait, wound up the
+  # speed integral and surged to 5.2 m/s; docs/running.md)
+  start_stage_speed: 3.0
+  start_stage_hold: 2.0
+  start_stage_rate: 0.5
   start_thrust_deg: 13.2341            # the first push-off's ankle plantarflexion set point
   start_knee_kp: 26.6317            # the knee in the first (walking) stance: stiff
   start_knee_kd: 1.5

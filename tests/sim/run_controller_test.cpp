@@ -252,6 +252,13 @@ SimRecording simulateFromTheSourceTree(const Shot& shot) {
   return runSimulation(shot, config);
 }
 
+// A standing start (start.speed 0) asked for `speed` m/s from t = 0, simulated for `seconds`.
+SimRecording standingStart(const std::string& name, double seconds, const std::string& speed) {
+  return simulateFromTheSourceTree(run_testing::runShot(name, seconds,
+                                                        "    start: {speed: 0}\n"
+                                                        "    choreography:\n      - {time: 0, speed: " + speed + ", ramp: 0}\n"));
+}
+
 // A controller signal of the recording (actors/NAME/controller/SIGNAL in the cache) at the
 // first sample at or after `time`.
 double signalAt(const SimRecording& recording, const std::string& name, double time) {
@@ -411,12 +418,7 @@ TEST(RunStop, TheHoldBrakesTheLandingWithTheAnkles) {
 // (a walking step: the left stance ends in the right's loading, no flight), then the runner
 // runs: flights, and the COM well on its way after 3.5 s, without a fall.
 TEST(RunStandingStart, LeansTakesAWalkingStepAndRuns) {
-  const Shot shot = run_testing::runShot("run_standing_start", 3.5,
-                                         "    start: {speed: 0}\n"
-                                         "    choreography:\n      - {time: 0, speed: 3.0, ramp: 0}\n");
-  SimConfig config;
-  config.projectRoot = ATHLETICS_SOURCE_DIR;
-  const SimRecording recording = runSimulation(shot, config);  // a fall throws
+  const SimRecording recording = standingStart("run_standing_start", 3.5, "3.0");  // a fall throws
   const std::vector<StateEvent>& events = recording.actors.at(0).events;
   ASSERT_FALSE(events.empty());
   EXPECT_EQ(events[0].from, "start");
@@ -462,6 +464,27 @@ TEST(RunStandingStart, IsNotPacedByASpeedKeysRamp) {
   ASSERT_GT(exact[exact.size() - 3] - exact[0], 0.5) << "the runner is under way";
   for (std::size_t i = 0; i < exact.size(); ++i)
     ASSERT_EQ(exact[i], nudged[i]) << "COM component " << i % 3 << " of sample " << i / 3;
+}
+
+// A standing start to faster than start_stage_speed + 0.2 (3 m/s in run.yaml) runs at the stage
+// speed first: the speed asked for is 3 m/s until start_stage_hold (2 s) after the ramp up has
+// reached it, then it changes up as a paced key would (start_stage_rate 0.5 m/s²: 3 -> 4 m/s over
+// 2 s). Ramped straight to 4 m/s the runner stalled at 2.8 m/s in the 4.0 set's gait and surged
+// to 5.2 m/s (docs/running.md, round 25).
+TEST(RunStandingStart, ToFourMetresPerSecondRunsAtTheStageSpeedFirst) {
+  const SimRecording recording = standingStart("run_standing_start_stage", 6.5, "4.0");  // a fall throws
+  const std::vector<StateEvent>& events = recording.actors.at(0).events;
+  ASSERT_FALSE(events.empty());
+  ASSERT_EQ(events[0].from, "start");
+  const double firstStep = events[0].time;
+  const double changeStart = firstStep + 3.0 / 1.76938 + 2.0;  // run.yaml start_acceleration, start_stage_hold
+  ASSERT_LT(changeStart + 1.0, 6.5);
+  EXPECT_DOUBLE_EQ(signalAt(recording, "requested_speed", 0.1), 3.0);
+  EXPECT_DOUBLE_EQ(signalAt(recording, "requested_speed", changeStart - 0.05), 3.0);
+  EXPECT_EQ(signalAt(recording, "pacing", changeStart - 0.05), 0.0);
+  const double midway = signalAt(recording, "requested_speed", changeStart + 1.0);  // halfway through the 2 s ramp
+  EXPECT_NEAR(midway, 3.5, 0.05);
+  EXPECT_EQ(signalAt(recording, "pacing", changeStart + 1.0), 1.0) << "the change up is paced as a key's";
 }
 
 }  // namespace

@@ -194,7 +194,8 @@ def shot_text(speed, seconds):
     if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
     if keyed_trial(speed):  # more speed keys, JSON [[time, speed, ramp], ...]
-        extra = ''.join('\n      - {time: %s, speed: %s, heading: 0, ramp: %s}' % tuple(k) for k in json.loads(os.environ['TUNE_KEYS']))
+        heading = '' if os.environ.get('TUNE_PATH') else ' heading: 0,'  # on a path the path sets the heading
+        extra = ''.join('\n      - {time: %s, speed: %s,' % tuple(k[:2]) + heading + ' ramp: %s}' % k[2] for k in json.loads(os.environ['TUNE_KEYS']))
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}' + extra, 1)
     if os.environ.get('TUNE_PATH'):  # a path (its points, JSON) instead of a fixed heading
         text_shot = text_shot.replace(', heading: 0, ramp: 0}', ', ramp: 0}').replace(

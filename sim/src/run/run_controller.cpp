@@ -22,6 +22,9 @@ constexpr double kGravity = 9.80665;
 // m/s: a stop from at most this much above stop_approach_speed brakes at once (the suite's and
 // the acceptance stops at 2.85-3.15 m/s, which the stop was tuned on, stay as they were).
 constexpr double kStopApproachMargin = 0.2;
+// m/s: a standing start to at most this much above start_stage_speed ramps straight to its speed
+// (the acceptance starts at 3 and 3.015 m/s stay as they were).
+constexpr double kStartStageMargin = 0.2;
 
 Vec3 attitude(const Rotation& R_HB) { return bodyAttitude(R_HB); }
 
@@ -158,6 +161,9 @@ const std::vector<RunField>& runFields() {
     {"start_com_lateral", &RunParameters::startComLateral, false},
     {"start_step_com_ahead", &RunParameters::startStepComAhead, false},
     {"start_acceleration", &RunParameters::startAcceleration, false},
+    {"start_stage_speed", &RunParameters::startStageSpeed, false},
+    {"start_stage_hold", &RunParameters::startStageHold, false},
+    {"start_stage_rate", &RunParameters::startStageRate, false},
     {"start_thrust_deg", &RunParameters::startThrust, true},
     {"start_push_com_ahead", &RunParameters::startPushComAhead, false},
     {"step_leg_length", &RunParameters::stepLegLength, false},
@@ -465,7 +471,19 @@ double RunController::choreographySpeed(double t) const {
   // A stop's slow-down (checkStop) is a key of its own: from its start the speed asked for is
   // the approach speed, and governSpeed() paces the change as any other.
   if (approachStart_ >= 0 && t >= approachStart_) speed = std::min(speed, schedule_.base.stopApproachSpeed);
-  return speed;
+  return std::min(speed, startStageSpeed(t, speed));
+}
+
+double RunController::startStageSpeed(double t, double asked) const {
+  // A standing start to a fast speed runs first at the stage speed, then changes up to the speed
+  // asked for as a key ramping over (asked - stage) / start_stage_rate would, which
+  // governSpeed() paces as any other change (RunParameters::startStageSpeed).
+  const RunParameters& base = schedule_.base;
+  if (!standingStart_ || base.startStageSpeed <= 0 || asked <= base.startStageSpeed + kStartStageMargin) return Infinity;
+  if (firstStepTime_ < 0) return base.startStageSpeed;
+  const double changeStart = firstStepTime_ + base.startStageSpeed / base.startAcceleration + base.startStageHold;
+  const double ramp = base.startStageRate > 0 ? (asked - base.startStageSpeed) / base.startStageRate : 0.0;
+  return SmoothTransition{changeStart, ramp, base.startStageSpeed, asked}.value(t);
 }
 
 double RunController::desiredSpeed(double t) const {
@@ -615,7 +633,7 @@ RunController::Foot RunController::measureFoot(const SimTK::State& state, int le
 
 std::vector<ActorController::Signal> RunController::signals() const {
   std::vector<Signal> names = {
-      {"requested_speed", "m/s", "the shot's speed keys, ramped (from a stop's slow-down on, at most its approach speed): before a standing start's ramp, the pacing of a change and the stop's deceleration"},
+      {"requested_speed", "m/s", "the shot's speed keys, ramped (from a stop's slow-down on, at most its approach speed; in a fast standing start, at most its stage speed until its change up): before a standing start's ramp, the pacing of a change and the stop's deceleration"},
       {"desired_speed", "m/s", "the speed the controller aims for (equation 2's desired velocity): the request paced, bounded by a standing start's ramp and a stop's deceleration"},
       {"forward_speed", "m/s", "the centre of mass's speed along the heading through the controller's low-pass (a stride's ripple out): what the pacing and the constants' schedule read"},
       {"desired_heading", "rad", "the facing direction the stance hip servos the pelvis to (about +Z; from the heading keys or the path)"},

@@ -163,6 +163,14 @@ struct RunParameters {
   double startComLateral = 0.0;      // m, and this much towards the left (first stance) foot
   double startStepComAhead = 0.08;   // m, COM ahead of the ankles that starts the first step
   double startAcceleration = 2.0;    // m/s², the desired speed's ramp up from 0 after the first step
+  // A standing start to faster than startStageSpeed + kStartStageMargin first runs at it for
+  // startStageHold after its ramp up, then changes speed as a shot's paced key at startStageRate:
+  // ramped straight to 4 m/s, the constants were the 4.0 set's while the runner lagged at
+  // 2.8 m/s; it stalled there, the speed integral wound to its limit, and it surged to 5.2 m/s
+  // and fell (docs/running.md, round 25).
+  double startStageSpeed = 0;        // m/s (0: off, the ramp up goes straight to the shot's speed)
+  double startStageHold = 2.0;       // s
+  double startStageRate = 0.5;       // m/s², the mean rate of the change from there (a key's smooth ramp)
   double startThrust = 0.3;          // rad, the first push-off's ankle plantarflexion set point
   double stepLateralCapture = 0;     // × the sideways capture point offset vy·√(h/g) added to a walking step's placement
   double stepLegLength = 0.88;       // m, hip to ankle at a walking step's touchdown (the start's first, the stop's last; longer than running's)
@@ -284,6 +292,7 @@ class RunController : public ActorController {
   double desiredSpeed(double t) const;
   double choreographySpeed(double t) const;  // m/s, the shot's speed keys (ramped), before the governor, start and stop
   double rampUpSpeed(double t) const;        // m/s, a standing start's bound: 0 until the first step, then start_acceleration (else ∞)
+  double startStageSpeed(double t, double asked) const;  // m/s, a fast standing start's bound: its stage speed, then a ramp to `asked` (else ∞)
   void governSpeed(double t, double forwardSpeed, double dt);  // update(): filters the speed, starts and ends the pacing of a change
   double desiredHeading(double t) const;
   void followPath(const SimTK::State& state);  // update(): the heading and lean from the path
