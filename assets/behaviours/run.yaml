@@ -117,6 +117,9 @@ run:
   roll_gain: 1.0                 # x the lean of a point mass in the curve, atan(v^2 k / g)
   path_lookahead: 3.0            # m: on a path, steer towards the path point this far ahead
   heading_bandwidth: 4.0         # rad/s: desired heading and lean follow the path through this filter
+  path_steer_gain: 0.15          # s: near a curve (an arc within path_lookahead), extra sideways placement per m/s of the steering's
+                                 # turn of the desired velocity (0: off). Round 25 by hand (0.1/0.15/0.2 measured): a 3 m/s corner at
+                                 # check's limit (r 18 m) runs within 0.38-0.46 m at 13 of 13 nudges (0: 1.41-1.71 m) (docs/running.md)
   path_steer_by_velocity: 1      # 0-1: on a path, the lateral error turns the desired velocity (1) instead of the heading (0);
                                  # round 24: 1 here too (was 0 below 4 m/s): from a stand onto a straight path at 3 m/s 21 of 24
                                  # nudged starts hold (was 14), the acceptance stop stands in 19 of 24 (was 6) (docs/running.md)
@@ -260,6 +263,7 @@ by_speed:
     heading_bandwidth: 3.99271
     roll_gain: 0.65544
     path_steer_by_velocity: 1    # round 13 by hand, on the suite's path scenarios (docs/running.md)
+    path_steer_gain: 0           # round 25: the 4 m/s corners held their line without it (0.21-0.44 m at check's limit)
     lateral_speed_gain: 0.1      # round 13: the standing start at 4 m/s within 0.26 m of its path
     lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
@@ -296,6 +300,7 @@ by_speed:
     heading_bandwidth: 3.99271
     roll_gain: 0.65544
     path_steer_by_velocity: 1    # round 13 (the lateral keys of the 4.0 set fail the 5 m/s run here)
+    path_steer_gain: 0           # as the 4.0 set's
 # The speed integral's share of the placement that steady running holds (m), by speed (m/s):
 # the mean over 10-20 s of a 20 s running start, at the liftoffs (tools/tune_run/steady_share.py).
 # A pinned change of speed holds the share at this (pinned_pacing_above).

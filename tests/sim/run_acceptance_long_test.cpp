@@ -34,6 +34,19 @@ SimRecording runOrReport(const Shot& shot, bool& fell) {
   }
 }
 
+// The COM's worst distance from the shot's path after the first second (the start's first steps).
+double worstOffThePathAfterOneSecond(const Shot& shot, const SimRecording& run) {
+  const GroundPath path(shot.actors[0].path->waypoints);
+  double worst = 0, s = 0;
+  for (std::size_t i = 0; i < run.time.size(); ++i) {
+    const double* com = &run.actors.at(0).com[3 * i];
+    const GroundPath::Projection here = path.project({com[0], com[1]}, s);
+    s = here.s;
+    if (run.time[i] > 1.0) worst = std::max(worst, std::abs(here.lateralError));
+  }
+  return worst;
+}
+
 // A 90° turn of radius 6 m at 4 m/s: no fall, lateral path error below 0.3 m.
 TEST(RunAcceptance, NinetyDegreeTurnOfRadiusSixAtFourMetresPerSecond) {
   // athletics check rejects this turn: 4²/6 = 2.67 m/s² is beyond kRunMaxLateralAcceleration
@@ -47,16 +60,25 @@ TEST(RunAcceptance, NinetyDegreeTurnOfRadiusSixAtFourMetresPerSecond) {
                                          "    choreography:\n      - {time: 0, speed: 4.0, ramp: 0}\n");
   bool fell = false;
   const SimRecording run = runOrReport(shot, fell);
-  const GroundPath path(shot.actors[0].path->waypoints);
-  double worst = 0, s = 0;
-  for (std::size_t i = 0; i < run.time.size(); ++i) {
-    const double* com = &run.actors.at(0).com[3 * i];
-    const GroundPath::Projection here = path.project({com[0], com[1]}, s);
-    s = here.s;
-    if (run.time[i] > 1.0) worst = std::max(worst, std::abs(here.lateralError));  // after the start's first steps
-  }
+  const double worst = worstOffThePathAfterOneSecond(shot, run);
   std::printf("[ turn     ] worst lateral error %.3f m (%s)\n", worst, fell ? "fell" : "no fall");
   EXPECT_LT(worst, 0.3);
+}
+
+// A 90° corner at athletics check's limit (0.5 m/s²) at 3 m/s, radius 18 m: the runner holds the
+// line within 0.6 m (docs/running.md, round 25: 0.38-0.46 m over 13 nudged speeds with the path
+// steering's sideways gain near curves, path_steer_gain; 1.41-1.71 m without it).
+TEST(RunAcceptance, CornerAtChecksLimitAtThreeMetresPerSecondHoldsTheLine) {
+  const Shot shot = run_testing::runShot("corner_3_r18", 13.75,
+                                         "    start: {speed: 3.0}\n"
+                                         "    path: {points: [[0, 0], [22, 0], [22, 44]], corner_radius: 18, stop_at_end: false}\n"
+                                         "    choreography:\n      - {time: 0, speed: 3.0, ramp: 0}\n");
+  bool fell = false;
+  const SimRecording run = runOrReport(shot, fell);
+  const double worst = worstOffThePathAfterOneSecond(shot, run);
+  std::printf("[ corner   ] worst lateral error %.3f m (%s)\n", worst, fell ? "fell" : "no fall");
+  EXPECT_FALSE(fell);
+  EXPECT_LT(worst, 0.6);
 }
 
 // The fastest 1 s mean forward speed between `from` and `to` (s), m/s.

@@ -113,6 +113,7 @@ const std::vector<RunField>& runFields() {
     {"path_lookahead", &RunParameters::pathLookahead, false},
     {"heading_bandwidth", &RunParameters::headingBandwidth, false},
     {"path_steer_by_velocity", &RunParameters::pathSteerByVelocity, false},
+    {"path_steer_gain", &RunParameters::pathSteerGain, false},
     {"swing_hip_kp", &RunParameters::swingHipKp, false},
     {"swing_hip_kd", &RunParameters::swingHipKd, false},
     {"swing_knee_kp", &RunParameters::swingKneeKp, false},
@@ -486,6 +487,13 @@ double RunController::startStageSpeed(double t, double asked) const {
   return SmoothTransition{changeStart, ramp, base.startStageSpeed, asked}.value(t);
 }
 
+bool RunController::nearCurve() const {
+  for (const GroundPath::Piece& piece : path_->pieces())
+    if (piece.curvature != 0 && piece.startS < pathS_ + p_.pathLookahead && piece.startS + piece.length > pathS_ - p_.pathLookahead)
+      return true;
+  return false;
+}
+
 double RunController::desiredSpeed(double t) const {
   double speed = choreographySpeed(t);
   // A change of speed is paced (a reference governor, governSpeed()): while it lasts, the
@@ -832,6 +840,13 @@ void RunController::computeTargets(const SimTK::State& state) {
       const double ky = p_.lateralSpeedGain > 0 ? p_.lateralSpeedGain : p_.speedGain;
       hh[1] += ky * (vy - desiredVelocity[1]) - p_.speedGain * (velocity[1] - desiredVelocity[1]);
     }
+    // On a path that steers by velocity, the turn of the desired velocity reaches the placement
+    // only through equation 3's k (0.044 s at 3 m/s: a few cm per m/s), too little to hold a
+    // curve's line; path_steer_gain adds to the correction alone, not to the stride's sideways
+    // sway. It acts near a curve only: on the straights the steering holds the line without it,
+    // and with it the stops and starts there re-rolled, the acceptance stop and track_run's
+    // falling in their stands (docs/running.md, round 25).
+    if (!stopping_ && p_.pathSteerGain != 0 && path_ && nearCurve()) hh[1] -= p_.pathSteerGain * desiredVelocity[1];
     // Ground speed matching: reach further forward early in flight, back just before touchdown.
     const double height = com.position[2] - comTouchdownHeight_;
     const double vz = velocity[2];
