@@ -34,8 +34,11 @@ SimRecording runOrReport(const Shot& shot, bool& fell) {
   }
 }
 
-// The COM's worst distance from the shot's path after the first second (the start's first steps).
-double worstOffThePathAfterOneSecond(const Shot& shot, const SimRecording& run) {
+// Runs the shot and prints and returns the COM's worst distance from its path after the first
+// second (the start's first steps); a fall fails the test (runOrReport) and is measured up to it.
+double worstOffThePath(const Shot& shot, const char* label) {
+  bool fell = false;
+  const SimRecording run = runOrReport(shot, fell);
   const GroundPath path(shot.actors[0].path->waypoints);
   double worst = 0, s = 0;
   for (std::size_t i = 0; i < run.time.size(); ++i) {
@@ -44,6 +47,7 @@ double worstOffThePathAfterOneSecond(const Shot& shot, const SimRecording& run) 
     s = here.s;
     if (run.time[i] > 1.0) worst = std::max(worst, std::abs(here.lateralError));
   }
+  std::printf("[ %-8s ] worst lateral error %.3f m (%s)\n", label, worst, fell ? "fell" : "no fall");
   return worst;
 }
 
@@ -58,11 +62,7 @@ TEST(RunAcceptance, NinetyDegreeTurnOfRadiusSixAtFourMetresPerSecond) {
                                          "    beyond_limits: true\n"
                                          "    path: {points: [[0, 0], [20, 0], [20, 30]], corner_radius: 6, stop_at_end: false}\n"
                                          "    choreography:\n      - {time: 0, speed: 4.0, ramp: 0}\n");
-  bool fell = false;
-  const SimRecording run = runOrReport(shot, fell);
-  const double worst = worstOffThePathAfterOneSecond(shot, run);
-  std::printf("[ turn     ] worst lateral error %.3f m (%s)\n", worst, fell ? "fell" : "no fall");
-  EXPECT_LT(worst, 0.3);
+  EXPECT_LT(worstOffThePath(shot, "turn"), 0.3);
 }
 
 // A 90° corner at athletics check's limit (0.5 m/s²) at 3 m/s, radius 18 m: the runner holds the
@@ -73,12 +73,7 @@ TEST(RunAcceptance, CornerAtChecksLimitAtThreeMetresPerSecondHoldsTheLine) {
                                          "    start: {speed: 3.0}\n"
                                          "    path: {points: [[0, 0], [22, 0], [22, 44]], corner_radius: 18, stop_at_end: false}\n"
                                          "    choreography:\n      - {time: 0, speed: 3.0, ramp: 0}\n");
-  bool fell = false;
-  const SimRecording run = runOrReport(shot, fell);
-  const double worst = worstOffThePathAfterOneSecond(shot, run);
-  std::printf("[ corner   ] worst lateral error %.3f m (%s)\n", worst, fell ? "fell" : "no fall");
-  EXPECT_FALSE(fell);
-  EXPECT_LT(worst, 0.6);
+  EXPECT_LT(worstOffThePath(shot, "corner"), 0.6);  // a fall fails the test too (runOrReport)
 }
 
 // The fastest 1 s mean forward speed between `from` and `to` (s), m/s.
