@@ -844,8 +844,8 @@ void RunController::computeTargets(const SimTK::State& state) {
     // only through equation 3's k (0.044 s at 3 m/s: a few cm per m/s), too little to hold a
     // curve's line; path_steer_gain adds to the correction alone, not to the stride's sideways
     // sway. It acts near a curve only: on the straights the steering holds the line without it,
-    // and with it the stops and starts there re-rolled, the acceptance stop and track_run's
-    // falling in their stands (docs/running.md, round 25).
+    // and with it there the starts and stops re-rolled (the acceptance stop and track_run fell
+    // in their stands; docs/running.md, round 25).
     if (!stopping_ && p_.pathSteerGain != 0 && path_ && nearCurve()) hh[1] -= p_.pathSteerGain * desiredVelocity[1];
     // Ground speed matching: reach further forward early in flight, back just before touchdown.
     const double height = com.position[2] - comTouchdownHeight_;

@@ -98,7 +98,7 @@ struct RunParameters {
   double rollGain = 0.0;             // × the lean of a point mass in the curve, atan(v²κ/g): roll into curves
   double pathLookahead = 3.0;        // m: on a path, steer towards the point this far ahead (lateral error → heading)
   double pathSteerByVelocity = 0;    // 0-1: on a path, the lateral error turns the desired velocity (1) instead of the heading (0)
-  double pathSteerGain = 0;          // s: extra sideways placement per m/s of the steering's turn of the desired velocity (0: equation 3's k alone)
+  double pathSteerGain = 0;          // s: near a curve (nearCurve()), extra sideways placement per m/s of the steering's turn of the desired velocity (0: equation 3's k alone)
   double headingBandwidth = 4.0;     // rad/s: the desired heading follows the path's through this filter
   // Swing and idle legs.
   double swingHipKp = 6, swingHipKd = 0.4;       // per kg
