@@ -476,8 +476,11 @@ TEST(RunStandingStart, ToFourMetresPerSecondRunsAtTheStageSpeedFirst) {
   const std::vector<StateEvent>& events = recording.actors.at(0).events;
   ASSERT_FALSE(events.empty());
   ASSERT_EQ(events[0].from, "start");
+  const RunParameters p = loadRunParameters(std::string(ATHLETICS_SOURCE_DIR) + "/assets/behaviours/run.yaml");
+  ASSERT_EQ(p.startStageSpeed, 3.0);
+  ASSERT_EQ(p.startStageRate, 0.5);  // the change up to 4 m/s takes 2 s
   const double firstStep = events[0].time;
-  const double changeStart = firstStep + 3.0 / 1.76938 + 2.0;  // run.yaml start_acceleration, start_stage_hold
+  const double changeStart = firstStep + p.startStageSpeed / p.startAcceleration + p.startStageHold;
   ASSERT_LT(changeStart + 1.0, 6.5);
   EXPECT_DOUBLE_EQ(signalAt(recording, "requested_speed", 0.1), 3.0);
   EXPECT_DOUBLE_EQ(signalAt(recording, "requested_speed", changeStart - 0.05), 3.0);
