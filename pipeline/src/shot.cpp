@@ -964,9 +964,10 @@ struct Loader {
   }
 
   void readSim(const Value& value) {
-    const Map m = value.map({"sample_rate", "accuracy"});
+    const Map m = value.map({"sample_rate", "accuracy", "newton_convergence"});
     if (auto v = m.get("sample_rate")) shot.sim.sampleRate = v->number(Range::between(60, 2000, "Hz"));
     if (auto v = m.get("accuracy")) shot.sim.accuracy = v->number(Range::between(1e-6, 1e-1, ""));
+    if (auto v = m.get("newton_convergence")) shot.sim.newtonConvergence = v->number(Range::between(1e-3, 1, ""));
   }
 
   // Some keys apply to every camera, others to one type only.
@@ -1130,7 +1131,8 @@ std::string simInputsCanonical(const Shot& shot) {
     out << "disturbance " << quoted(push.actor) << " " << quoted(push.body) << " start " << exact(push.start)
         << " duration " << exact(push.duration) << " force " << exact(push.force) << "\n";
   }
-  out << "sim " << exact(shot.sim.sampleRate) << " " << exact(shot.sim.accuracy) << "\n";
+  out << "sim " << exact(shot.sim.sampleRate) << " " << exact(shot.sim.accuracy) << " newton "
+      << exact(shot.sim.newtonConvergence) << "\n";
   return out.str();
 }
 

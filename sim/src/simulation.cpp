@@ -198,7 +198,7 @@ SimRecording runSimulation(const Shot& shot, const SimConfig& config) {
   // BDF order at most 2 (A-stable): contact making and breaking and the controllers' state
   // changes keep the solution only piecewise smooth, and the higher orders spent more force
   // evaluations than they saved (stand shot: 18.0k → 14.4k evaluations, −13 % run time).
-  sim::StageIntegrator integrator(system.system(), shot.sim.accuracy, 2);
+  sim::StageIntegrator integrator(system.system(), shot.sim.accuracy, 2, shot.sim.newtonConvergence);
   integrator.initialize(state);
 
   // A failed step is first retried from the last accepted state with the integrator started

@@ -4,7 +4,7 @@
 // One core: the stage is serial; the program pins itself to one CPU so a second core running
 // someone else's job does not lend it time.
 //
-//   build/bin/bench_sim_run [--seconds 20] [--speed 4] [--cpu 0] [--upright-only]
+//   build/bin/bench_sim_run [--seconds 20] [--speed 4] [--cpu 0] [--upright-only] [--newton C]
 //
 // Two runs of the same shot, because the runner may fall (docs/running.md):
 //  1. allow_fall: false — the stage stops at the fall as it would in production; this gives
@@ -12,6 +12,7 @@
 //  2. allow_fall: true — the whole request (20 s), the fallen body included; the real-time
 //     factor over it is not a running figure once the runner is down, so both are printed.
 // --upright-only skips run 2 (integrator experiments: did it fall, how fast, how much work).
+// --newton C sets the shot's sim.newton_convergence (default: the shot's default).
 // Each run prints a digest of its recording: a speed-up that keeps the physics and the control
 // laws keeps the digest (and the integrator's counts) unchanged, to the bit.
 // Figures go to BENCHMARKS.md ("Sim: running") with the command and the machine.
@@ -145,14 +146,16 @@ int main(int argc, char** argv) {
   double seconds = 20, speed = 4;
   int cpu = 0;
   bool uprightOnly = false;
+  double newton = athletics::SimSettings{}.newtonConvergence;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--seconds" && i + 1 < argc) seconds = std::atof(argv[++i]);
     else if (arg == "--speed" && i + 1 < argc) speed = std::atof(argv[++i]);
     else if (arg == "--cpu" && i + 1 < argc) cpu = std::atoi(argv[++i]);
     else if (arg == "--upright-only") uprightOnly = true;
+    else if (arg == "--newton" && i + 1 < argc) newton = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_sim_run [--seconds S] [--speed V] [--cpu N (-1: do not pin)] [--upright-only]\n");
+      std::fprintf(stderr, "usage: bench_sim_run [--seconds S] [--speed V] [--cpu N (-1: do not pin)] [--upright-only] [--newton C]\n");
       return 2;
     }
   }
@@ -168,8 +171,14 @@ int main(int argc, char** argv) {
   setenv("ATHLETICS_SIM_STATS", "1", 1);
 
   std::printf("run at %.2f m/s, %.1f s requested, the man (runner)\n", speed, seconds);
-  const Run upright = simulate(runShot(seconds, speed, false), dir);
-  const Run whole = uprightOnly || !upright.inputError.empty() ? Run{} : simulate(runShot(seconds, speed, true), dir);
+  const auto shotFor = [&](bool allowFall) {
+    athletics::Shot shot = runShot(seconds, speed, allowFall);
+    shot.sim.newtonConvergence = newton;
+    return shot;
+  };
+  std::printf("integrator: Newton convergence coefficient %g\n", newton);
+  const Run upright = simulate(shotFor(false), dir);
+  const Run whole = uprightOnly || !upright.inputError.empty() ? Run{} : simulate(shotFor(true), dir);
   std::filesystem::remove_all(dir);
   if (!upright.inputError.empty()) {
     std::fprintf(stderr, "bench_sim_run: %s\n", upright.inputError.c_str());

@@ -109,7 +109,7 @@ TEST_F(ShotTest, EveryFieldIsReadAndDegreesBecomeRadians) {
                          "    - {name: box, asset: assets/props/box.obj, position: [3, 0, 0], heading: 45, scale: 2}\n"
                          "disturbances:\n"
                          "  - {actor: ann, body: torso, start: 0.5, duration: 0.2, force: [60, 0, 0]}\n"
-                         "sim: {sample_rate: 480, accuracy: 1e-4}\n"
+                         "sim: {sample_rate: 480, accuracy: 1e-4, newton_convergence: 0.1}\n"
                          "camera: {type: tracking, actor: ann, offset: [1, 2, 3], smoothing: 1, fov: 50,"
                          " aperture: 0.01, focus_distance: 4}\n"
                          "lights:\n"
@@ -129,6 +129,7 @@ TEST_F(ShotTest, EveryFieldIsReadAndDegreesBecomeRadians) {
   EXPECT_EQ(shot.disturbances[0].body, "torso");
   EXPECT_DOUBLE_EQ(shot.disturbances[0].force[0], 60);
   EXPECT_DOUBLE_EQ(shot.sim.accuracy, 1e-4);
+  EXPECT_DOUBLE_EQ(shot.sim.newtonConvergence, 0.1);
   EXPECT_EQ(shot.camera.actor, "ann");
   EXPECT_DOUBLE_EQ(shot.camera.fovDeg, 50);
   ASSERT_EQ(shot.lights.size(), 2u);
@@ -213,6 +214,11 @@ TEST_F(ShotTest, MissingRequiredActorKeyPointsAtTheActor) {
 
 TEST_F(ShotTest, OutOfRangeStatesRangeAndUnit) {
   expectError(replaced(kMinimal, "fps: 24", "fps: 300"), 3, 6, "fps", "300 fps is out of range; allowed: 1–240 fps");
+}
+
+TEST_F(ShotTest, NewtonConvergenceOutOfRange) {
+  expectError(std::string(kMinimal) + "sim: {newton_convergence: 2}\n", 11, 27, "sim.newton_convergence",
+              "2 is out of range; allowed: 0.001–1");
 }
 
 TEST_F(ShotTest, OutOfRangeNested) {
@@ -376,6 +382,8 @@ TEST_F(ShotTest, CanonicalChangesWithChoreography) {
   EXPECT_NE(base, simInputsCanonical(load(replaced(kMinimal, "{time: 1,", "{time: 1.0000000001,"))));
   EXPECT_NE(base, simInputsCanonical(load(replaced(kMinimal, "{time: 1,", "{time: 1, ramp: 0.25,"))));
   EXPECT_NE(base, simInputsCanonical(load(std::string(kMinimal) + "sim: {sample_rate: 480}\n")));
+  EXPECT_NE(base, simInputsCanonical(load(std::string(kMinimal) + "sim: {newton_convergence: 0.1}\n")));
+  EXPECT_EQ(base, simInputsCanonical(load(std::string(kMinimal) + "sim: {newton_convergence: 0.01}\n")));  // the default
 }
 
 // ---- the shots in the repository ----

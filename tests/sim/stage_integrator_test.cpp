@@ -32,7 +32,7 @@ TEST(StageIntegrator, IntegratesAsCPodesIntegratorToTheBit) {
   reference.setAccuracy(shot.sim.accuracy);
   reference.setReturnEveryInternalStep(false);
   reference.initialize(start);
-  StageIntegrator own(system.system(), shot.sim.accuracy, 2);
+  StageIntegrator own(system.system(), shot.sim.accuracy, 2, shot.sim.newtonConvergence);
   own.initialize(start);
 
   for (int tick = 1; tick <= 72; ++tick) {  // 240 Hz
@@ -56,7 +56,7 @@ TEST(StageIntegrator, IntegratesAsCPodesIntegratorToTheBit) {
 TEST(StageIntegrator, RestartsFromTheStateItIsGiven) {
   const Shot shot = run_testing::straightRunShot("stage_integrator_restart", 4.0, 0.2, true);
   ShotSystem system(shot, testing_support::sourceDir());
-  StageIntegrator integrator(system.system(), shot.sim.accuracy, 2);
+  StageIntegrator integrator(system.system(), shot.sim.accuracy, 2, shot.sim.newtonConvergence);
   integrator.initialize(system.makeInitialState());
   integrator.stepTo(0.05);
   const int steps = integrator.stepsTaken();
@@ -68,6 +68,24 @@ TEST(StageIntegrator, RestartsFromTheStateItIsGiven) {
   integrator.stepTo(0.1);
   EXPECT_GT(integrator.stepsTaken(), steps);
   EXPECT_NEAR(integrator.getTime(), 0.1, 1e-12);
+}
+
+// The shot's sim.newton_convergence reaches CPodes: a looser coefficient stops the Newton
+// iterations sooner, so the same 0.3 s of running takes other evaluations (BENCHMARKS.md, session 24).
+TEST(StageIntegrator, TheNewtonCoefficientChangesTheWork) {
+  const Shot shot = run_testing::straightRunShot("stage_integrator_newton", 4.0, 0.3, true);
+  ShotSystem system(shot, testing_support::sourceDir());
+  const State start = system.makeInitialState();
+  const auto evaluations = [&](double coefficient) {
+    StageIntegrator integrator(system.system(), shot.sim.accuracy, 2, coefficient);
+    integrator.initialize(start);
+    integrator.stepTo(0.3);
+    return integrator.evaluations();
+  };
+  const int strict = evaluations(0.01), loose = evaluations(0.1);
+  EXPECT_GT(strict, 0);
+  EXPECT_NE(strict, loose);
+  EXPECT_EQ(strict, evaluations(0.01));  // and the same coefficient the same work
 }
 
 }  // namespace

@@ -191,6 +191,8 @@ def stop_trial():
 def shot_text(speed, seconds):
     """The trial's shot: SHOT at this speed and length, with the TUNE_* settings above."""
     text_shot = SHOT.format(frames=int(seconds * 24 + 0.5), speed=speed)
+    if os.environ.get('TUNE_NEWTON'):  # the integrator's Newton convergence coefficient (sim.newton_convergence)
+        text_shot = text_shot.replace('  accuracy: 1.0e-3\n', '  accuracy: 1.0e-3\n  newton_convergence: %s\n' % os.environ['TUNE_NEWTON'])
     if os.environ.get('TUNE_STOP'):  # a stop cue at TUNE_STOP seconds
         text_shot = text_shot.replace('heading: 0, ramp: 0}', 'heading: 0, ramp: 0}\n      - {time: %s, stop: true}' % os.environ['TUNE_STOP'])
     if keyed_trial(speed):  # more speed keys, JSON [[time, speed, ramp], ...]

@@ -157,6 +157,7 @@ struct RenderSettings {
 struct SimSettings {
   double sampleRate = 240;       // Hz, cache sampling, independent of fps
   double accuracy = 1e-3;        // integrator accuracy
+  double newtonConvergence = 0.01; // CPodes' Newton convergence coefficient (Simbody's CPodesIntegrator fixes 0.01; CPodes' own default 0.1)
 };
 
 struct Shot {

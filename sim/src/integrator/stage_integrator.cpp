@@ -8,15 +8,8 @@ namespace athletics::sim {
 
 using namespace SimTK;
 
-namespace {
-// CPodesIntegrator's (Simbody 3.7) fixed choice; CPodes' own default is 0.1. Measured with 0.1
-// (BENCHMARKS.md, session 21): a third fewer evaluations, but other motion, and the stops of the
-// acceptance test and of track_run then fall.
-constexpr double kNewtonConvergenceCoefficient = 0.01;
-}  // namespace
-
-StageIntegrator::StageIntegrator(const MultibodySystem& system, double accuracy, int orderLimit)
-    : system_(system), accuracy_(accuracy), orderLimit_(orderLimit) {}
+StageIntegrator::StageIntegrator(const MultibodySystem& system, double accuracy, int orderLimit, double newtonConvergence)
+    : system_(system), accuracy_(accuracy), orderLimit_(orderLimit), newtonConvergence_(newtonConvergence) {}
 
 void StageIntegrator::initialize(const State& state) {
   stepsBefore_ = stepsTaken();
@@ -45,7 +38,7 @@ void StageIntegrator::initialize(const State& state) {
                     &absoluteTolerance) != CPodes::Success)
     SimTK_THROW1(Exception::Cant, "CPodes could not be initialised");
   cpodes_->lapackDense(state_.getNY());
-  cpodes_->setNonlinConvCoef(kNewtonConvergenceCoefficient);
+  cpodes_->setNonlinConvCoef(newtonConvergence_);
   cpodes_->projDefine();
   cpodes_->rootInit(0);
 }

@@ -15,8 +15,9 @@ namespace athletics::sim {
 class StageIntegrator : public SimTK::CPodesSystem {
  public:
   // accuracy: CPodes' relative tolerance (its absolute one is a tenth of it, as
-  // CPodesIntegrator's); orderLimit: the highest BDF order.
-  StageIntegrator(const SimTK::MultibodySystem& system, double accuracy, int orderLimit);
+  // CPodesIntegrator's); orderLimit: the highest BDF order; newtonConvergence: CPodes' Newton
+  // convergence coefficient (the shot's sim.newton_convergence).
+  StageIntegrator(const SimTK::MultibodySystem& system, double accuracy, int orderLimit, double newtonConvergence);
   StageIntegrator(const StageIntegrator&) = delete;  // CPodes holds a reference to it
   StageIntegrator& operator=(const StageIntegrator&) = delete;
 
@@ -55,6 +56,7 @@ class StageIntegrator : public SimTK::CPodesSystem {
   const SimTK::MultibodySystem& system_;
   double accuracy_;
   int orderLimit_;
+  double newtonConvergence_;
   std::unique_ptr<SimTK::CPodes> cpodes_;
   SimTK::State state_;          // at the last stepTo()
   mutable SimTK::State work_;   // CPodes' evaluations
