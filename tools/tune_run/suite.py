@@ -27,6 +27,7 @@ Scenarios (speed m/s, seconds; "holds" = no fall to the end and the criterion):
   stop_path_3             the acceptance stop: from a stand, 3 m/s (1 s ramp), stop at the end of a 30 m path, 20 s
 --nudges D,D,...: each scenario at speed + D for each D (the start and the speed asked for, as
 ensemble.py), and a count of how many hold per scenario: the measure of robustness (round 10).
+A nudge that would leave 2.5-5 m/s is turned back; a trial that then repeats another runs once.
 """
 import argparse, json, math, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
@@ -130,6 +131,12 @@ def main():
     chosen = [s for s in SCENARIOS if not a.only or s[0] in a.only.split(',')]
     if a.nudges:
         nudged = [(scenario[0], nudge(scenario, d)) for scenario in chosen for d in (float(x) for x in a.nudges.split(','))]
+        # A nudge turned back at the range's end (nudge()) can repeat another: the same trial, the
+        # same result, counted twice (speed_5 with the nudges -0.04 ... +0.03: three of its eight).
+        distinct = list({(name, round(s[1], 9)): (name, s) for name, s in nudged}.values())
+        if len(distinct) < len(nudged):
+            print('(%d nudged trials repeat another after nudge() turned them back; run once each)' % (len(nudged) - len(distinct)), flush=True)
+        nudged = distinct
         by_scenario = {name: [] for name, *_ in chosen}
         with ThreadPoolExecutor(a.jobs) as pool:
             results = pool.map(lambda s: run_one(a.exe, text, s[1], stand_text), nudged)
