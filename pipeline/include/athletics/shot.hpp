@@ -157,7 +157,11 @@ struct RenderSettings {
 struct SimSettings {
   double sampleRate = 240;       // Hz, cache sampling, independent of fps
   double accuracy = 1e-3;        // integrator accuracy
-  double newtonConvergence = 0.01; // CPodes' Newton convergence coefficient (Simbody's CPodesIntegrator fixes 0.01; CPodes' own default 0.1)
+  // CPodes' Newton convergence coefficient. 0.01 is what Simbody's CPodesIntegrator fixes (the
+  // stage integrator's test compares the two to the bit with it). CPodes' own 0.1 takes ~25 % less
+  // time but moves every trajectory, and it lost three running acceptance trials (BENCHMARKS.md,
+  // sessions 21 and 24).
+  double newtonConvergence = 0.01;
 };
 
 struct Shot {
