@@ -32,6 +32,7 @@ The trial (shared with cmaes.py and try.py) is shaped by the environment:
                              - w x mean |vx| over the last 2 s + w if the run ends in 'stand'
   TUNE_STOP_WEIGHT (2)       that w
   TUNE_GROUND_STIFFNESS, TUNE_GROUND_DISSIPATION  the ground (1e6 Pa, 1 s/m)
+  TUNE_NEWTON                the shot's sim.newton_convergence (the shot's default 0.01 if unset)
   TUNE_SUITE                 instead of all that: score these scenarios of suite.py (names, comma-separated), each
                              its time run / its length, + 1 if it holds (cmaes.py's --speeds/--seconds unused)
   TUNE_NUDGES (0)            with TUNE_SUITE: each scenario at its speed + each of these (suite.py --nudges), summed"""
