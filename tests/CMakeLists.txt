@@ -20,6 +20,14 @@ foreach(test_source ${TEST_SOURCES})
   endif()
 endforeach()
 
+# The tuning tools' own tests (tests/tools/*_test.py, Python's unittest).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.py)
+foreach(tool_test ${TOOL_TESTS})
+  get_filename_component(test_name ${tool_test} NAME_WE)
+  add_test(NAME ${test_name} COMMAND Python3::Interpreter ${tool_test})
+endforeach()
+
 # Benchmarks are programs, not tests: build/bin/bench_*. See BENCHMARKS.md.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 foreach(bench_source ${BENCH_SOURCES})

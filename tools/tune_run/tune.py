@@ -12,7 +12,8 @@ BEST (a complete run.yaml).
 usage: tune.py --speeds 4 --seconds 3 --sweeps 3 --log tools/tune_run/results/log.jsonl
                --best tools/tune_run/results/best_run.yaml [--exe build-run/bin/athletics]
                [--params a,b,c]
-A constant of a by_speed entry is named vSPEED:KEY (v1.5:idle_knee_deg: the entry at 1.5 m/s).
+A constant of a by_speed entry is named vSPEED:KEY (v1.5:idle_knee_deg: the entry at 1.5 m/s),
+one of that entry's tight_curve map vSPEED.tight:KEY (v4.0.tight:roll_gain).
 The trial (shared with cmaes.py and try.py) is shaped by the environment:
   TUNE_NICE (19)             nice level of the simulations
   TUNE_SPEED_WEIGHT (0.5)    weight of the relative speed error in the score
@@ -81,30 +82,59 @@ SPACE = {
 def read_yaml(path):
     return open(path).read()
 
-def section(text, key):
-    """A key 'KEY' is the base set's (the `run:` map); 'v1.5:KEY' the `by_speed` entry at 1.5 m/s.
-    Returns (start, end, bare key) of the text span holding it."""
+def tight_block(text, a, b):
+    """The span of the `tight_curve:` map inside text[a:b] (a by_speed entry), or None: the
+    line `tight_curve:` and every following line indented deeper than it."""
+    m = re.search(r'^([ \t]*)tight_curve:[^\n]*\n', text[a:b], flags=re.M)
+    if not m: return None
+    indent = len(m.group(1))
+    pos = a + m.end()
+    while pos < b:
+        eol = text.find('\n', pos, b)
+        line = text[pos:(eol if eol >= 0 else b)]
+        if line.strip() and len(line) - len(line.lstrip()) <= indent: break
+        pos = (eol + 1) if eol >= 0 else b
+    return a + m.start(), pos
+
+def sections(text, key):
+    """A key 'KEY' is the base set's (the `run:` map); 'v1.5:KEY' the `by_speed` entry's at
+    1.5 m/s, outside its `tight_curve` map; 'v1.5.tight:KEY' that entry's `tight_curve` map's.
+    Returns ([(start, end), ...] spans of the text holding it, bare key)."""
     if ':' not in key:
         start = text.index('\nrun:')
         end = text.find('\nby_speed:')
-        return start, (end if end >= 0 else len(text)), key
+        return [(start, end if end >= 0 else len(text))], key
     speed, bare = key.split(':', 1)
+    tight = speed.endswith('.tight')
+    if tight: speed = speed[:-len('.tight')]
     m = re.search(r'^\s*- speed:\s*%s\b' % re.escape(speed[1:]), text, flags=re.M)
     if not m: raise KeyError(key)
     nxt = re.search(r'^\s*- speed:', text[m.end():], flags=re.M)
-    return m.start(), (m.end() + nxt.start() if nxt else len(text)), bare
+    a, b = m.start(), (m.end() + nxt.start() if nxt else len(text))
+    block = tight_block(text, a, b)
+    if tight:
+        if block is None: raise KeyError(key)
+        return [block], bare
+    return ([(a, b)] if block is None else [(a, block[0]), (block[1], b)]), bare
+
+def value_pattern(bare):
+    return r'^(\s*%s:\s*)([-+0-9.eE]+)' % re.escape(bare)
 
 def set_value(text, key, value):
-    a, b, bare = section(text, key)
-    new, n = re.subn(r'^(\s*%s:\s*)([-+0-9.eE]+)' % re.escape(bare), lambda m: m.group(1) + ('%.6g' % value), text[a:b], flags=re.M)
-    if n != 1: raise KeyError(key)
-    return text[:a] + new + text[b:]
+    spans, bare = sections(text, key)
+    found = 0
+    for a, b in reversed(spans):
+        new, n = re.subn(value_pattern(bare), lambda m: m.group(1) + ('%.6g' % value), text[a:b], flags=re.M)
+        found += n
+        text = text[:a] + new + text[b:]
+    if found != 1: raise KeyError(key)
+    return text
 
 def get_value(text, key):
-    a, b, bare = section(text, key)
-    m = re.search(r'^\s*%s:\s*([-+0-9.eE]+)' % re.escape(bare), text[a:b], flags=re.M)
-    if not m: raise KeyError(key)
-    return float(m.group(1))
+    spans, bare = sections(text, key)
+    values = [float(m.group(2)) for a, b in spans for m in re.finditer(value_pattern(bare), text[a:b], flags=re.M)]
+    if len(values) != 1: raise KeyError(key)
+    return values[0]
 
 def space(key):
     """The search kind and step of a key (a by_speed key 'v1.5:KEY' has KEY's)."""
