@@ -72,7 +72,7 @@ run:
   curve_heading_smoothing: 0      # 0-1: the desired heading turns along the path that smoothed curvature draws (1) or the path's own (0; round 29)
   curve_lean_preview: 0           # m: the desired lean alone reads that curvature this much further ahead again (round 29)
   curve_offset_max: 0             # m: near a curve the heel lands at most this far outward of the COM, across the heading (0: no bound; round 29)
-  tight_curve_curvature: 0        # 1/m: near an arc at least this curved, the by_speed sets' tight_curve keys apply (0: never; round 29)
+  tight_curve_curvature: 0.1       # 1/m: near an arc at least this curved, the by_speed sets' tight_curve keys apply (0: never; round 29)
   curve_actual_roll: 0            # 0-1: near a curve the swing leg's IK in the pelvis's actual roll (0: the heading frame's; round 27)
   curve_actual_yaw: 0             # 0-1: the same for the pelvis's yaw off the desired heading (round 27)
   curve_yaw_gain_scale: 1         # near a curve the stance hip's yaw gains x this (round 27)
@@ -282,6 +282,29 @@ by_speed:
     roll_gain: 0.65544
     path_steer_by_velocity: 1    # round 13 by hand, on the suite's path scenarios (docs/running.md)
     path_steer_gain: 0           # round 25: the 4 m/s corners held their line without it (0.21-0.44 m at check's limit)
+    # Near an arc of r <= 10 m (tight_curve_curvature): tools/tune_run/cmaes.py run s29_turn_s,
+    # generation 6, on the issue's turn at 3.98-4.02 m/s, from run s28_turn_q's generation 13 with
+    # yaw_rate_feedforward 1 (docs/running.md, round 30): the virtual pivot tilted by the lean's
+    # shortfall, the lean read ahead, the heading along the smoothed path, the yaw servo damping
+    # towards the heading's rate.
+    tight_curve:
+      heading_bandwidth: 5.71393
+      roll_gain: 0.340941
+      path_steer_gain: 0.00119131
+      curve_placement_gain: 0.0354221
+      curve_smoothing: 3.31331
+      curve_preview: 0.54527
+      curve_lean_preview: 1.76923
+      curve_heading_smoothing: 0.846361
+      curve_actual_roll: 0.861292
+      curve_actual_yaw: -0.496036
+      curve_yaw_gain_scale: 2.21761
+      curve_integral_limit: 0.00372798
+      curve_integral_hold: 2
+      curve_vpp_weight: 0.716596
+      vpp_height: 0.53683
+      vpp_lean_gain: 1.54272
+      yaw_rate_feedforward: 0.925517
     lateral_speed_gain: 0.1      # round 13: the standing start at 4 m/s within 0.26 m of its path
     lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
