@@ -72,6 +72,7 @@ run:
   curve_heading_smoothing: 0      # 0-1: the desired heading turns along the path that smoothed curvature draws (1) or the path's own (0; round 29)
   curve_lean_preview: 0           # m: the desired lean alone reads that curvature this much further ahead again (round 29)
   curve_offset_max: 0             # m: near a curve the heel lands at most this far outward of the COM, across the heading (0: no bound; round 29)
+  curve_offset_min_gain: 0        # s^2: near a curve the heel lands at least this x v^2|curvature| outward of the COM (0: no bound; round 30)
   tight_curve_curvature: 0.1       # 1/m: near an arc at least this curved, the by_speed sets' tight_curve keys apply (0: never; round 29)
   curve_actual_roll: 0            # 0-1: near a curve the swing leg's IK in the pelvis's actual roll (0: the heading frame's; round 27)
   curve_actual_yaw: 0             # 0-1: the same for the pelvis's yaw off the desired heading (round 27)

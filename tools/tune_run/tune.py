@@ -76,6 +76,8 @@ SPACE = {
     'curve_vpp_weight': ('add', 0.2), 'vpp_height': ('add', 0.1), 'curve_knee_scale': ('mul', 0.2), 'curve_liftoff_vz_scale': ('add', 0.1),
     # round 29: the curvature read ahead
     'curve_preview': ('add', 0.5), 'yaw_rate_feedforward': ('add', 0.3), 'curve_heading_smoothing': ('add', 0.3), 'curve_offset_max': ('add', 0.05), 'lateral_speed_gain': ('add', 0.03), 'vpp_lean_gain': ('add', 0.5), 'curve_lean_preview': ('add', 0.5), 'curve_integral_recovery': ('add', 0.05),
+    # round 30: the inner heel's landing in a curve
+    'curve_offset_min_gain': ('add', 0.02),
     'stop_final_speed': ('add', 0.3), 'stop_deceleration': ('add', 0.3), 'stop_speed_gain': ('add', 0.03), 'stop_handover_speed': ('add', 0.2), 'stop_knee_kd': ('mul', 0.3), 'stop_body_pitch_deg': ('add', 4), 'stop_hip_kp': ('mul', 0.3), 'stop_hip_kd': ('mul', 0.3), 'stop_handover_time': ('add', 0.2), 'stop_rise_time': ('add', 0.3), 'stop_swing_compensation': ('add', 0.3), 'stop_waist_pitch_deg': ('add', 5), 'stop_swing_gain_scale': ('mul', 0.3),
 }
 

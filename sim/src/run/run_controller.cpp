@@ -73,6 +73,7 @@ const std::vector<RunField>& runFields() {
     {"curve_preview", &RunParameters::curvePreview, false},
     {"curve_heading_smoothing", &RunParameters::curveHeadingSmoothing, false},
     {"curve_offset_max", &RunParameters::curveOffsetMax, false},
+    {"curve_offset_min_gain", &RunParameters::curveOffsetMinGain, false},
     {"tight_curve_curvature", &RunParameters::tightCurveCurvature, false},
     {"vpp_lean_gain", &RunParameters::vppLeanGain, false},
     {"curve_lean_preview", &RunParameters::curveLeanPreview, false},
@@ -1040,12 +1041,17 @@ void RunController::computeTargets(const SimTK::State& state) {
       // both the turn's sideways impulse and the next flight's lift: at 4 m/s a stance that turns
       // the velocity 23° (the foot 0.33 m out) is followed by a flight of 0.02 s and a collapse
       // (docs/running.md, round 29). The bound spreads that catch-up over more stances.
-      if (p_.curveOffsetMax > 0 && inCurve && kappa != 0 && A.hipRoll >= 0) {
+      // And the inner heel, landing inside the outer one by the step's width, may land inward of
+      // the COM at the arc's entry and turn the velocity by 1° (docs/running.md, round 30): the
+      // lower bound, a share of the steady turn's h·v²κ/g, makes each stance take its part.
+      if ((p_.curveOffsetMax > 0 || p_.curveOffsetMinGain > 0) && inCurve && kappa != 0 && A.hipRoll >= 0) {
         const MobilizedBody& thigh = matter_.getMobilizedBody(actor_.dofs[A.hipRoll].body);
         const Vec3 hipFromCom = headingFromWorld * (thigh.findStationLocationInGround(state, thigh.getOutboardFrame(state).p()) - com.position);
         const double outward = kappa > 0 ? -1.0 : 1.0;  // a left turn's outside is −y
         const double heelOut = outward * (hipFromCom[1] + hh[1]);
-        if (heelOut > p_.curveOffsetMax) hh[1] = outward * p_.curveOffsetMax - hipFromCom[1];
+        const double minOut = p_.curveOffsetMinGain * v * v * std::abs(kappa);
+        if (p_.curveOffsetMax > 0 && heelOut > p_.curveOffsetMax) hh[1] = outward * p_.curveOffsetMax - hipFromCom[1];
+        else if (p_.curveOffsetMinGain > 0 && heelOut < minOut) hh[1] = outward * minOut - hipFromCom[1];
       }
     }
     // In the pelvis frame of the desired attitude, not the actual one: tying the swing leg to
