@@ -26,6 +26,7 @@ file(GLOB TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.
 foreach(tool_test ${TOOL_TESTS})
   get_filename_component(test_name ${tool_test} NAME_WE)
   add_test(NAME ${test_name} COMMAND Python3::Interpreter ${tool_test})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)  # no __pycache__ in the source tree
 endforeach()
 
 # Benchmarks are programs, not tests: build/bin/bench_*. See BENCHMARKS.md.

@@ -15,6 +15,7 @@ by_speed:
     heading_bandwidth: 4.0
     tight_curve:
       heading_bandwidth: 5.5
+  # a comment at the entry's indentation does not end the map
       vpp_lean_gain: 1.5
     lateral_speed_gain: 0.1
   - speed: 5.0

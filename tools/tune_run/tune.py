@@ -86,7 +86,8 @@ def read_yaml(path):
 
 def tight_block(text, a, b):
     """The span of the `tight_curve:` map inside text[a:b] (a by_speed entry), or None: the
-    line `tight_curve:` and every following line indented deeper than it."""
+    line `tight_curve:` and every following line indented deeper than it (comment lines, however
+    indented, do not end it)."""
     m = re.search(r'^([ \t]*)tight_curve:[^\n]*\n', text[a:b], flags=re.M)
     if not m: return None
     indent = len(m.group(1))
@@ -94,7 +95,7 @@ def tight_block(text, a, b):
     while pos < b:
         eol = text.find('\n', pos, b)
         line = text[pos:(eol if eol >= 0 else b)]
-        if line.strip() and len(line) - len(line.lstrip()) <= indent: break
+        if line.strip() and not line.lstrip().startswith('#') and len(line) - len(line.lstrip()) <= indent: break
         pos = (eol + 1) if eol >= 0 else b
     return a + m.start(), pos
 

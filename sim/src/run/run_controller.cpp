@@ -1049,9 +1049,10 @@ void RunController::computeTargets(const SimTK::State& state) {
         const Vec3 hipFromCom = headingFromWorld * (thigh.findStationLocationInGround(state, thigh.getOutboardFrame(state).p()) - com.position);
         const double outward = kappa > 0 ? -1.0 : 1.0;  // a left turn's outside is −y
         const double heelOut = outward * (hipFromCom[1] + hh[1]);
-        const double minOut = p_.curveOffsetMinGain * v * v * std::abs(kappa);
-        if (p_.curveOffsetMax > 0 && heelOut > p_.curveOffsetMax) hh[1] = outward * p_.curveOffsetMax - hipFromCom[1];
-        else if (p_.curveOffsetMinGain > 0 && heelOut < minOut) hh[1] = outward * minOut - hipFromCom[1];
+        double bounded = heelOut;
+        if (p_.curveOffsetMinGain > 0) bounded = std::max(bounded, p_.curveOffsetMinGain * v * v * std::abs(kappa));
+        if (p_.curveOffsetMax > 0) bounded = std::min(bounded, p_.curveOffsetMax);  // the upper bound wins
+        if (bounded != heelOut) hh[1] = outward * bounded - hipFromCom[1];
       }
     }
     // In the pelvis frame of the desired attitude, not the actual one: tying the swing leg to

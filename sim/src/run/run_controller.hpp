@@ -52,7 +52,7 @@ struct RunParameters {
   double curveSmoothing = 0;         // m: the curvature the lean and the curve placement read is the path's averaged over this length (0: the path's own)
   double tightCurveCurvature = 0;    // 1/m: near an arc at least this curved the by_speed sets' tight_curve keys apply (0: never; read from the base set)
   double curveOffsetMax = 0;         // m: near a curve the heel lands at most this far outward of the COM, across the heading (0: no bound)
-  double curveOffsetMinGain = 0;     // s²: near a curve the heel lands at least this x v²|κ| outward of the COM (κ as the curve placement's; 0: no bound)
+  double curveOffsetMinGain = 0;     // s²: near a curve the heel lands at least this x v²|κ| outward of the COM (κ as the curve placement's; <= 0: no bound; needs curve_placement_gain != 0; curve_offset_max wins)
   double curveLeanPreview = 0;       // m: the desired lean alone reads the curvature this much further ahead again, so the lean builds before the turn does
   double curveHeadingSmoothing = 0;  // 0–1: the desired heading (and with it equation 3's desired velocity) turns along the path the smoothed curvature draws (1) or the path's own (0)
   double curvePreview = 0;           // m: the lean and the curve placement read the (smoothed) curvature this much further along the path, so they lead the arc instead of straddling its ends
