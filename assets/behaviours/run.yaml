@@ -283,30 +283,30 @@ by_speed:
     roll_gain: 0.65544
     path_steer_by_velocity: 1    # round 13 by hand, on the suite's path scenarios (docs/running.md)
     path_steer_gain: 0           # round 25: the 4 m/s corners held their line without it (0.21-0.44 m at check's limit)
-    # Near an arc of r <= 10 m (tight_curve_curvature): tools/tune_run/cmaes.py run s29_turn_t,
-    # generation 14, on the issue's turn at 3.98-4.02 m/s, from run s29_turn_s's generation 6 with
-    # curve_offset_min_gain 0.05 (docs/running.md, round 30): the virtual pivot tilted by the lean's
+    # Near an arc of r <= 10 m (tight_curve_curvature): tools/tune_run/cmaes.py run s29_turn_u,
+    # generation 4, on the issue's turn at 3.985-4.025 m/s, from run s29_turn_t's generation 14
+    # (docs/running.md, round 30): the virtual pivot tilted by the lean's
     # shortfall, the lean read ahead, the heading along the smoothed path, the yaw servo damping
     # towards the heading's rate, a floor under each heel's outward landing.
     tight_curve:
-      heading_bandwidth: 5.70732
-      roll_gain: 0.28651
-      path_steer_gain: -0.0847747
-      curve_placement_gain: 0.0446029
-      curve_smoothing: 3.82295
-      curve_preview: 0.170252
-      curve_lean_preview: 1.34571
-      curve_heading_smoothing: 0.872633
-      curve_actual_roll: 1.04667
-      curve_actual_yaw: -0.278749
-      curve_yaw_gain_scale: 4.98508
-      curve_integral_limit: 0.00501681
+      heading_bandwidth: 6.28375
+      roll_gain: 0.264909
+      path_steer_gain: -0.0836848
+      curve_placement_gain: 0.0439785
+      curve_smoothing: 4.00007
+      curve_preview: 0.16342
+      curve_lean_preview: 1.47165
+      curve_heading_smoothing: 0.858848
+      curve_actual_roll: 1.07526
+      curve_actual_yaw: -0.153599
+      curve_yaw_gain_scale: 5.18045
+      curve_integral_limit: 0.00460041
       curve_integral_hold: 2
-      curve_vpp_weight: 0.725482
-      vpp_height: 0.631741
-      vpp_lean_gain: 1.12076
-      yaw_rate_feedforward: 0.84062
-      curve_offset_min_gain: 0.0403513
+      curve_vpp_weight: 0.685909
+      vpp_height: 0.641643
+      vpp_lean_gain: 1.13854
+      yaw_rate_feedforward: 0.737661
+      curve_offset_min_gain: 0.027309
     lateral_speed_gain: 0.1      # round 13: the standing start at 4 m/s within 0.26 m of its path
     lateral_step_mean: 1
   - speed: 5.0                 # tools/tune_run/cmaes.py run s4_run5_a (5 m/s, 12 s trials, from the 4.0 set), generation 14
