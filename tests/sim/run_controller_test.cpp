@@ -62,6 +62,16 @@ TEST(RunCurvePlacement, PutsTheHeelOutwardOfTheCurve) {
   EXPECT_EQ(curvePlacement(0.1, 4.0, 0.0), 0.0);                          // straight: nothing
 }
 
+TEST(RunCurvePlacement, BoundsTheHeelsOutwardOffset) {
+  // Floor 0.03 s² at 4 m/s on r 6 m: 0.03 × 16 / 6 = 0.08 m, for a left or a right curve.
+  EXPECT_NEAR(boundedCurveOffset(0.015, 0.03, 4.0, 1.0 / 6, 0.0), 0.08, 1e-12);
+  EXPECT_NEAR(boundedCurveOffset(-0.02, 0.03, 4.0, -1.0 / 6, 0.0), 0.08, 1e-12);
+  EXPECT_EQ(boundedCurveOffset(0.2, 0.03, 4.0, 1.0 / 6, 0.0), 0.2);   // already outward enough
+  EXPECT_EQ(boundedCurveOffset(0.4, 0.0, 4.0, 1.0 / 6, 0.3), 0.3);    // the ceiling alone
+  EXPECT_EQ(boundedCurveOffset(0.01, 0.0, 4.0, 1.0 / 6, 0.0), 0.01);  // neither: unchanged
+  EXPECT_EQ(boundedCurveOffset(0.01, 0.1, 4.0, 1.0 / 6, 0.2), 0.2);   // floor 0.267 above the ceiling: the ceiling wins
+}
+
 TEST(RunSmoothedCurvature, BuildsUpAcrossTheArcsStartOverTheLength) {
   // 20 m along +X, a left corner of radius 6 m (the turn): the arc runs from s = 14 m
   // for 3π m. Averaged over 4 m, the curvature is 0 until 2 m before the arc, about half of 1/6

@@ -352,6 +352,13 @@ PathSteering pathSteering(double pathHeading, double lateralError, double lookah
 
 double curvePlacement(double gain, double speed, double curvature) { return -gain * speed * speed * curvature; }
 
+double boundedCurveOffset(double heelOut, double minGain, double speed, double curvature, double maxOut) {
+  double bounded = heelOut;
+  if (minGain > 0) bounded = std::max(bounded, minGain * speed * speed * std::abs(curvature));
+  if (maxOut > 0) bounded = std::min(bounded, maxOut);
+  return bounded;
+}
+
 // The mean of value(path.at(x)) over 17 points x, every length/16 across [s − length/2, s + length/2]
 // (length <= 0: value at s).
 template <class Value>
@@ -1049,9 +1056,7 @@ void RunController::computeTargets(const SimTK::State& state) {
         const Vec3 hipFromCom = headingFromWorld * (thigh.findStationLocationInGround(state, thigh.getOutboardFrame(state).p()) - com.position);
         const double outward = kappa > 0 ? -1.0 : 1.0;  // a left turn's outside is −y
         const double heelOut = outward * (hipFromCom[1] + hh[1]);
-        double bounded = heelOut;
-        if (p_.curveOffsetMinGain > 0) bounded = std::max(bounded, p_.curveOffsetMinGain * v * v * std::abs(kappa));
-        if (p_.curveOffsetMax > 0) bounded = std::min(bounded, p_.curveOffsetMax);  // the upper bound wins
+        const double bounded = boundedCurveOffset(heelOut, p_.curveOffsetMinGain, v, kappa, p_.curveOffsetMax);
         if (bounded != heelOut) hh[1] = outward * bounded - hipFromCom[1];
       }
     }
@@ -1262,10 +1267,11 @@ void RunController::update(const SimTK::State& state) {
   const double dt = t - lastUpdate_;
   lastUpdate_ = t;
   if (state.getSystemStage() < Stage::Velocity) return;
-  p_ = schedule_.at(desiredSpeed(t));  // the constants tuned for the speed asked for now
+  const double scheduleSpeed = desiredSpeed(t);
+  p_ = schedule_.at(scheduleSpeed);  // the constants tuned for the speed asked for now
   // Near a tight arc, the by_speed sets' tight_curve keys (within the window those keys give).
   if (path_ && schedule_.base.tightCurveCurvature > 0) {
-    RunParameters tight = schedule_.tightAt(desiredSpeed(t));
+    RunParameters tight = schedule_.tightAt(scheduleSpeed);
     if (nearCurve(tight, schedule_.base.tightCurveCurvature)) p_ = tight;
   }
   const bool nowNearCurve = path_ && nearCurve();  // where the last update's followPath left the runner

@@ -243,6 +243,10 @@ PathSteering pathSteering(double pathHeading, double lateralError, double lookah
 // inverted pendulum of height h the balanced offset is h v²κ/g (gain h/g ≈ 0.1 s²).
 double curvePlacement(double gain, double speed, double curvature);
 
+// The heel's offset outward of the COM (m) near a curve, bounded: at least minGain v²|κ| (minGain
+// <= 0: no floor), at most maxOut (<= 0: no ceiling), the ceiling winning where the two cross.
+double boundedCurveOffset(double heelOut, double minGain, double speed, double curvature, double maxOut);
+
 // The path's curvature averaged over `length` (m) about arc length s (length <= 0: the path's own).
 // A fillet's curvature steps from 0 to 1/r at the arc's start; the average begins half the length
 // before it and reaches 1/r half the length after, so the lean and the curve placement that read
